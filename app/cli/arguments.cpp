@@ -1,0 +1,43 @@
+#include "cli/arguments.h"
+
+namespace sketch::cli {
+
+Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& options,
+                     const std::set<std::string>& flags) {
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a.rfind("--", 0) != 0) {
+      positional_.push_back(a);
+      continue;
+    }
+    const std::string name = a.substr(2);
+    if (flags.count(name)) {
+      flags_.insert(name);
+    } else if (options.count(name)) {
+      if (i + 1 >= args.size()) throw UsageError("option " + a + " needs a value");
+      values_[name].push_back(args[++i]);
+    } else {
+      throw UsageError("unknown option " + a);
+    }
+  }
+}
+
+std::optional<std::string> Arguments::value(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) return std::nullopt;
+  if (it->second.size() > 1) throw UsageError("option --" + name + " given more than once");
+  return it->second.front();
+}
+
+std::string Arguments::required(const std::string& name) const {
+  auto v = value(name);
+  if (!v) throw UsageError("missing required option --" + name);
+  return *v;
+}
+
+std::vector<std::string> Arguments::values(const std::string& name) const {
+  auto it = values_.find(name);
+  return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+}  // namespace sketch::cli

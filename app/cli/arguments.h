@@ -1,0 +1,37 @@
+// Command-line arguments of sketch3d-cli subcommands: --name value options and flags.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sketch::cli {
+
+/// Bad usage or bad input: printed as "sketch3d-cli: <message>", exit status 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Arguments {
+ public:
+  /// `options` take a value (may repeat), `flags` take none; anything else is an error.
+  Arguments(const std::vector<std::string>& args, const std::set<std::string>& options,
+            const std::set<std::string>& flags);
+
+  bool flag(const std::string& name) const { return flags_.count(name) > 0; }
+  std::optional<std::string> value(const std::string& name) const;
+  std::string required(const std::string& name) const;
+  std::vector<std::string> values(const std::string& name) const;
+  const std::vector<std::string>& positional() const { return positional_; }
+
+ private:
+  std::map<std::string, std::vector<std::string>> values_;
+  std::set<std::string> flags_;
+  std::vector<std::string> positional_;
+};
+
+}  // namespace sketch::cli

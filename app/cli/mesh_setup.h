@@ -1,0 +1,24 @@
+// Shared steps of the CLI commands: load a mesh (warning on stderr) and build its BVH, timed.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "common/mesh_loader.h"
+#include "sketch/mesh_bvh.h"
+
+namespace sketch::cli {
+
+/// Loads `path`, printing validation warnings to stderr as "sketch3d-cli: FILE: warning".
+app::LoadedMesh load_mesh_reporting(const std::string& path);
+
+/// "sah" or "median"; anything else throws UsageError.
+BvhBuilder parse_builder(const std::string& name);
+
+struct TimedBvh {
+  std::unique_ptr<MeshBvh> bvh;
+  double build_ms;
+};
+TimedBvh build_timed(const TriangleMesh& mesh, BvhBuilder builder);
+
+}  // namespace sketch::cli

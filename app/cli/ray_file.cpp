@@ -1,0 +1,53 @@
+#include "cli/ray_file.h"
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli/arguments.h"
+
+namespace sketch::cli {
+
+std::vector<RayD> read_rays(std::istream& in, const std::string& name) {
+  std::vector<RayD> rays;
+  std::string line;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto start = line.find_first_not_of(" \t\r");
+    if (start == std::string::npos || line[start] == '#') continue;
+    std::istringstream fields(line);
+    double v[6];
+    int count = 0;
+    std::string word;
+    auto fail = [&](const std::string& what) {
+      throw UsageError(name + ":" + std::to_string(number) + ": " + what);
+    };
+    while (fields >> word) {
+      if (count == 6) fail("more than six numbers (expected 'ox oy oz dx dy dz')");
+      std::size_t used = 0;
+      try {
+        v[count] = std::stod(word, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != word.size()) fail("'" + word + "' is not a number");
+      if (!std::isfinite(v[count])) fail("'" + word + "' is not finite");
+      ++count;
+    }
+    if (count != 6) fail("expected six numbers 'ox oy oz dx dy dz', found " + std::to_string(count));
+    if (v[3] == 0 && v[4] == 0 && v[5] == 0) fail("the direction is zero");
+    rays.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
+  }
+  return rays;
+}
+
+std::vector<RayD> read_rays_file(const std::string& path) {
+  if (path == "-") return read_rays(std::cin, "<stdin>");
+  std::ifstream in(path);
+  if (!in) throw UsageError(path + ": cannot open file");
+  return read_rays(in, path);
+}
+
+}  // namespace sketch::cli

@@ -1,0 +1,17 @@
+// Ray files of `sketch3d-cli raycast`: one ray a line, "ox oy oz dx dy dz".
+#pragma once
+
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "sketch/ray.h"
+
+namespace sketch::cli {
+
+/// Blank lines and lines starting with '#' are skipped. A malformed line throws UsageError
+/// naming the file, the line number and what is wrong.
+std::vector<RayD> read_rays(std::istream& in, const std::string& name);
+std::vector<RayD> read_rays_file(const std::string& path);
+
+}  // namespace sketch::cli

@@ -1,0 +1,123 @@
+#include "common/mesh_loader.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkDataSet.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkGenericDataObjectReader.h>
+#include <vtkNew.h>
+#include <vtkOBJReader.h>
+#include <vtkPLYReader.h>
+#include <vtkPolyData.h>
+#include <vtkSTLReader.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <fstream>
+
+#include "common/vtk_mesh_adapter.h"
+
+namespace sketch::app {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+/// Collects VTK error messages instead of printing them, so they reach the user once, with the
+/// file name, through our own error path.
+struct VtkErrors {
+  std::string text;
+  vtkNew<vtkCallbackCommand> callback;
+  VtkErrors() {
+    callback->SetClientData(this);
+    callback->SetCallback([](vtkObject*, unsigned long, void* self, void* data) {
+      auto* me = static_cast<VtkErrors*>(self);
+      if (me->text.empty() && data) me->text = static_cast<const char*>(data);
+    });
+  }
+  void watch(vtkObject* o) {
+    o->AddObserver(vtkCommand::ErrorEvent, callback);
+    o->AddObserver(vtkCommand::WarningEvent, callback);
+  }
+};
+
+vtkSmartPointer<vtkPolyData> run_reader(vtkAlgorithm* reader, const std::string& path) {
+  VtkErrors errors;
+  errors.watch(reader);
+  reader->Update();
+  vtkDataObject* out = reader->GetOutputDataObject(0);
+  auto* data = vtkDataSet::SafeDownCast(out);
+  if (!data || !errors.text.empty() || reader->GetErrorCode() != 0) {
+    std::string why = errors.text.empty() ? "the reader could not parse it" : errors.text;
+    // VTK messages start with the source location; keep only the message proper.
+    const auto pos = why.find("): ");
+    if (pos != std::string::npos) why = why.substr(pos + 3);
+    while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back()))) why.pop_back();
+    throw MeshFileError(path + ": " + why);
+  }
+  if (auto* poly = vtkPolyData::SafeDownCast(data)) return poly;
+  vtkNew<vtkDataSetSurfaceFilter> surface;  // e.g. an unstructured grid in a legacy .vtk file
+  surface->SetInputData(data);
+  surface->Update();
+  return surface->GetOutput();
+}
+
+}  // namespace
+
+const char* supported_mesh_extensions() { return ".ply .obj .stl .vtp .vtk .off"; }
+
+LoadedMesh load_mesh(const std::string& path) {
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if (!probe) throw MeshFileError(path + ": cannot open file");
+    if (probe.peek() == std::ifstream::traits_type::eof()) throw MeshFileError(path + ": file is empty");
+  }
+  const std::string ext = lower_extension(path);
+  LoadedMesh loaded;
+  if (ext == ".off") {
+    loaded.mesh = read_off_file(path);
+  } else {
+    vtkSmartPointer<vtkAlgorithm> reader;
+    if (ext == ".ply") {
+      auto r = vtkSmartPointer<vtkPLYReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+    } else if (ext == ".obj") {
+      auto r = vtkSmartPointer<vtkOBJReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+    } else if (ext == ".stl") {
+      auto r = vtkSmartPointer<vtkSTLReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+    } else if (ext == ".vtp") {
+      auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+    } else if (ext == ".vtk") {
+      auto r = vtkSmartPointer<vtkGenericDataObjectReader>::New();
+      r->SetFileName(path.c_str());
+      reader = r;
+    } else {
+      throw MeshFileError(path + ": unknown mesh format '" + ext + "' (supported: " +
+                          supported_mesh_extensions() + ")");
+    }
+    loaded.mesh = to_triangle_mesh(run_reader(reader, path));
+  }
+  if (loaded.mesh.triangles.empty()) throw MeshFileError(path + ": the file holds no triangles");
+  try {
+    loaded.report = validate_mesh(loaded.mesh);
+  } catch (const std::runtime_error& e) {
+    throw MeshFileError(path + ": " + e.what());
+  }
+  return loaded;
+}
+
+}  // namespace sketch::app

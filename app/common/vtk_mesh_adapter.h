@@ -1,0 +1,19 @@
+// The one place where VTK polygon data and libsketch meshes meet.
+#pragma once
+
+#include <vtkSmartPointer.h>
+
+#include "sketch/mesh.h"
+
+class vtkPolyData;
+
+namespace sketch::app {
+
+/// Polygons (then triangle strips) in cell order, each fan-triangulated (DESIGN.md contract).
+/// Vertices, lines and empty cells are ignored.
+TriangleMesh to_triangle_mesh(vtkPolyData* poly);
+
+/// The mesh as vtkPolyData with one triangle cell per mesh triangle, in order.
+vtkSmartPointer<vtkPolyData> to_poly_data(const TriangleMesh& mesh);
+
+}  // namespace sketch::app

@@ -1,0 +1,13 @@
+add_executable(sketch_unit_tests
+  bbox_test.cpp
+  bvh_test.cpp
+  camera_test.cpp
+  mesh_test.cpp
+  off_file_test.cpp
+  plane_test.cpp
+  triangle_test.cpp
+)
+target_link_libraries(sketch_unit_tests PRIVATE sketch::sketch GTest::gtest_main)
+target_compile_definitions(sketch_unit_tests PRIVATE
+  SKETCH_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
+gtest_discover_tests(sketch_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
