@@ -36,7 +36,8 @@ std::vector<RayD> read_rays(std::istream& in, const std::string& name) {
       if (!std::isfinite(v[count])) fail("'" + word + "' is not finite");
       ++count;
     }
-    if (count != 6) fail("expected six numbers 'ox oy oz dx dy dz', found " + std::to_string(count));
+    if (count != 6)
+      fail("expected six numbers 'ox oy oz dx dy dz', found " + std::to_string(count));
     if (v[3] == 0 && v[4] == 0 && v[5] == 0) fail("the direction is zero");
     rays.push_back({{v[0], v[1], v[2]}, {v[3], v[4], v[5]}});
   }

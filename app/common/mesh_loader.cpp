@@ -59,7 +59,8 @@ vtkSmartPointer<vtkPolyData> run_reader(vtkAlgorithm* reader, const std::string&
     // VTK messages start with the source location; keep only the message proper.
     const auto pos = why.find("): ");
     if (pos != std::string::npos) why = why.substr(pos + 3);
-    while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back()))) why.pop_back();
+    while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back())))
+      why.pop_back();
     throw MeshFileError(path + ": " + why);
   }
   if (auto* poly = vtkPolyData::SafeDownCast(data)) return poly;
@@ -71,13 +72,16 @@ vtkSmartPointer<vtkPolyData> run_reader(vtkAlgorithm* reader, const std::string&
 
 }  // namespace
 
-const char* supported_mesh_extensions() { return ".ply .obj .stl .vtp .vtk .off"; }
+const char* supported_mesh_extensions() {
+  return ".ply .obj .stl .vtp .vtk .off";
+}
 
 LoadedMesh load_mesh(const std::string& path) {
   {
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw MeshFileError(path + ": cannot open file");
-    if (probe.peek() == std::ifstream::traits_type::eof()) throw MeshFileError(path + ": file is empty");
+    if (probe.peek() == std::ifstream::traits_type::eof())
+      throw MeshFileError(path + ": file is empty");
   }
   const std::string ext = lower_extension(path);
   LoadedMesh loaded;
@@ -106,8 +110,8 @@ LoadedMesh load_mesh(const std::string& path) {
       r->SetFileName(path.c_str());
       reader = r;
     } else {
-      throw MeshFileError(path + ": unknown mesh format '" + ext + "' (supported: " +
-                          supported_mesh_extensions() + ")");
+      throw MeshFileError(path + ": unknown mesh format '" + ext +
+                          "' (supported: " + supported_mesh_extensions() + ")");
     }
     loaded.mesh = to_triangle_mesh(run_reader(reader, path));
   }

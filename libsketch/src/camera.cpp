@@ -57,9 +57,7 @@ double Camera::pixel_footprint(double depth) const {
 }
 
 void Camera::validate() const {
-  auto fail = [](const std::string& what) {
-    throw std::invalid_argument("camera: " + what);
-  };
+  auto fail = [](const std::string& what) { throw std::invalid_argument("camera: " + what); };
   if (!is_finite(position) || !is_finite(focal_point) || !is_finite(view_up))
     fail("position, focal_point and view_up must be finite");
   const Vec3d w = focal_point - position;

@@ -14,7 +14,8 @@ BBox TriangleMesh::bounds() const {
 
 BBox TriangleMesh::triangle_bounds(std::size_t k) const {
   BBox b;
-  for (std::uint32_t i : triangles[k]) b.grow(positions[i]);
+  for (std::uint32_t i : triangles[k])
+    b.grow(positions[i]);
   return b;
 }
 
@@ -56,7 +57,8 @@ MeshReport validate_mesh(const TriangleMesh& mesh) {
   }
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
     bool finite = true;
-    for (std::uint32_t i : mesh.triangles[k]) finite = finite && is_finite(mesh.positions[i]);
+    for (std::uint32_t i : mesh.triangles[k])
+      finite = finite && is_finite(mesh.positions[i]);
     if (!finite)
       ++r.unusable_triangles;
     else if (!triangle_usable(mesh, k))

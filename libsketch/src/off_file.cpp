@@ -91,8 +91,7 @@ TriangleMesh read_off(std::istream& in, const std::string& name) {
       lines.fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) +
                  " vertices");
     Vec3f p;
-    lines.require(tok.size() >= 3 && parse(tok[0], p.x) && parse(tok[1], p.y) &&
-                      parse(tok[2], p.z),
+    lines.require(tok.size() >= 3 && parse(tok[0], p.x) && parse(tok[1], p.y) && parse(tok[2], p.z),
                   "vertex " + std::to_string(i) + ": expected three numbers");
     mesh.positions.push_back(p);
   }

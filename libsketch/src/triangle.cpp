@@ -6,7 +6,9 @@
 namespace sketch {
 namespace {
 
-double det3(const Vec3d& a, const Vec3d& b, const Vec3d& c) { return dot(a, cross(b, c)); }
+double det3(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+  return dot(a, cross(b, c));
+}
 
 }  // namespace
 

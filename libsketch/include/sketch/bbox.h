@@ -54,8 +54,8 @@ struct SlabRay {
 /// touches a box is never culled by rounding. The watertight triangle test is only watertight if
 /// the traversal never drops a box the ray really enters, which is why the box test must err on
 /// the side of "hit".
-inline constexpr float kSlabFarGrowth = 1.0f + 2.0f * (3.0f * 5.96046448e-08f) /
-                                                   (1.0f - 3.0f * 5.96046448e-08f);
+inline constexpr float kSlabFarGrowth =
+    1.0f + 2.0f * (3.0f * 5.96046448e-08f) / (1.0f - 3.0f * 5.96046448e-08f);
 
 /// Conservative ray/box test. On a hit, t_entry is where the ray enters (clamped to t_min).
 /// A zero direction component gives an infinite inverse; 0 * inf is avoided by construction of

@@ -26,10 +26,10 @@ static_assert(sizeof(BvhNode) == 32, "a node must stay 32 bytes");
 struct BvhStats {
   std::size_t nodes = 0;
   std::size_t leaves = 0;
-  std::size_t depth = 0;          ///< longest root-to-leaf path, root alone = 1
+  std::size_t depth = 0;  ///< longest root-to-leaf path, root alone = 1
   std::size_t max_leaf_size = 0;
-  double sah_cost = 0;            ///< expected cost per ray, with the builder's cost constants
-  std::size_t bytes = 0;          ///< nodes plus the primitive index array
+  double sah_cost = 0;    ///< expected cost per ray, with the builder's cost constants
+  std::size_t bytes = 0;  ///< nodes plus the primitive index array
 };
 
 struct Bvh {

@@ -27,9 +27,9 @@ struct TriangleMesh {
 /// What mesh validation found. Triangles are never removed (that would renumber them, and
 /// triangle ids are part of the contract); bad ones are skipped by the BVH and never hit.
 struct MeshReport {
-  std::size_t non_finite_vertices = 0;    ///< NaN or infinite coordinates
-  std::size_t unusable_triangles = 0;     ///< triangles touching a non-finite vertex
-  std::size_t degenerate_triangles = 0;   ///< zero area or a repeated vertex
+  std::size_t non_finite_vertices = 0;   ///< NaN or infinite coordinates
+  std::size_t unusable_triangles = 0;    ///< triangles touching a non-finite vertex
+  std::size_t degenerate_triangles = 0;  ///< zero area or a repeated vertex
   std::size_t unused_vertices = 0;
   /// One human-readable line, empty when there is nothing to warn about.
   std::string warning() const;

@@ -37,8 +37,8 @@ std::optional<TriangleHitD> intersect_cramer(const RayD& ray, const Vec3d& v0, c
 /// permutation and shear depend only on the ray and are computed once.
 struct WatertightRay {
   Vec3f origin;
-  int kx, ky, kz;       ///< axis permutation, kz the dominant direction axis
-  float sx, sy, sz;     ///< shear constants
+  int kx, ky, kz;    ///< axis permutation, kz the dominant direction axis
+  float sx, sy, sz;  ///< shear constants
   explicit WatertightRay(const Ray& ray);
 };
 

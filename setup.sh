@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 clone to a running sketch3d or a passing test suite.
+#   ./setup.sh run    install dependencies, build, open the bundled sample scan
+#   ./setup.sh test   install dependencies, build, run every test (also the sanitizer build)
+set -euo pipefail
+cd "$(dirname "$0")"
+mode=${1:-}
+case "$mode" in run | test | build) ;; *)
+  echo "usage: ./setup.sh run|test|build" >&2
+  exit 2
+  ;;
+esac
+
+bash scripts/deps.sh
+jobs=${SKETCH_JOBS:-2}
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j "$jobs"
+
+case "$mode" in
+  run)
+    exec bash scripts/run-sample.sh build
+    ;;
+  test)
+    # Everything, under a virtual X server for the tests that render.
+    xvfb-run -a ctest --test-dir build --output-on-failure -j "$jobs" --timeout 900
+    # libsketch's own tests again with AddressSanitizer and UndefinedBehaviorSanitizer.
+    cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKETCH_SANITIZE=ON \
+      -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF -DSKETCH_BUILD_BENCH=OFF
+    cmake --build build-asan -j "$jobs"
+    ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit
+    ;;
+esac

@@ -1,0 +1,8 @@
+# sketch3d-cli run as a user runs it: real files, real exit codes, real messages.
+add_executable(sketch_cli_tests cli_test.cpp cli_runner.cpp)
+target_link_libraries(sketch_cli_tests PRIVATE sketch::sketch GTest::gtest_main)
+target_compile_definitions(sketch_cli_tests PRIVATE
+  SKETCH_CLI="$<TARGET_FILE:sketch3d-cli>"
+  SKETCH_CGAL_MESH_DIR="${SKETCH_CGAL_MESH_DIR}")
+add_dependencies(sketch_cli_tests sketch3d-cli)
+gtest_discover_tests(sketch_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

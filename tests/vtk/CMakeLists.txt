@@ -1,0 +1,8 @@
+# Checks of the camera contract and of closest hits against VTK itself.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore FiltersSources RenderingCore RenderingOpenGL2 InteractionStyle)
+add_executable(sketch_vtk_tests camera_vs_vtk_test.cpp)
+target_link_libraries(sketch_vtk_tests PRIVATE sketch_vtk GTest::gtest_main
+  VTK::FiltersSources VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS sketch_vtk_tests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+gtest_discover_tests(sketch_vtk_tests PROPERTIES LABELS vtk DISCOVERY_TIMEOUT 60)
