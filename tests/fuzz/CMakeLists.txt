@@ -1,0 +1,38 @@
+# libFuzzer targets for the tablet layer: the descriptor parser, the report decoder (with the
+# encoder as its inverse) and the .hid reader. Needs clang (-fsanitize=fuzzer); each target
+# runs for SKETCH_FUZZ_SECONDS as a ctest test labelled "fuzz".
+#   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
+#         -DSKETCH_BUILD_FUZZ=ON -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF
+#   ninja -C build-fuzz && ctest --test-dir build-fuzz -L fuzz
+option(SKETCH_BUILD_FUZZ "Build the libFuzzer targets (clang only) and run them briefly in ctest" OFF)
+set(SKETCH_FUZZ_SECONDS 6 CACHE STRING "Seconds each fuzz target runs under ctest")
+if(NOT SKETCH_BUILD_FUZZ)
+  return()
+endif()
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(WARNING "SKETCH_BUILD_FUZZ needs clang (found ${CMAKE_CXX_COMPILER_ID}): fuzz targets skipped")
+  return()
+endif()
+
+get_property(tablet_sources GLOBAL PROPERTY SKETCH_TABLET_SOURCES)
+set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/seeds)
+
+add_executable(fuzz_make_seeds make_seeds.cpp)
+target_link_libraries(fuzz_make_seeds PRIVATE sketch::sketch)
+add_test(NAME fuzz_seeds COMMAND fuzz_make_seeds ${CMAKE_SOURCE_DIR}/tests/data/hid ${seed_dir})
+set_tests_properties(fuzz_seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)
+
+foreach(target descriptor decoder recording)
+  add_executable(fuzz_${target} ${target}_fuzz.cpp ${tablet_sources})
+  target_include_directories(fuzz_${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
+  target_compile_options(fuzz_${target} PRIVATE -g -O1 -fno-omit-frame-pointer
+    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_${target})
+  file(MAKE_DIRECTORY ${corpus})
+  add_test(NAME fuzz_${target}
+    COMMAND fuzz_${target} -max_total_time=${SKETCH_FUZZ_SECONDS} -timeout=10
+      -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 ${corpus} ${seed_dir}/${target})
+  set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_seeds
+    TIMEOUT 120)
+endforeach()
