@@ -1,0 +1,195 @@
+// sketch3d-cli project --mesh M... [--plane "px py pz nx ny nz"]... --camera C --stroke S
+//                      --out O [--placement P] [--on-miss split|plane] [--tolerance-px T]
+//                      [--label L] [--bench N]
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "cli/arguments.h"
+#include "cli/commands.h"
+#include "cli/mesh_setup.h"
+#include "sketch/camera_json.h"
+#include "sketch/content_hash.h"
+#include "sketch/document.h"
+#include "sketch/exports.h"
+
+namespace sketch::cli {
+namespace {
+
+std::string trimmed(std::string s) {
+  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))
+    s.pop_back();
+  std::size_t i = 0;
+  while (i < s.size() && (s[i] == ' ' || s[i] == '\t'))
+    ++i;
+  return s.substr(i);
+}
+
+/// CSV with the header x,y,pressure,time; display coordinates.
+std::vector<PenSample> read_stroke_csv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw UsageError(path + ": cannot read the stroke file");
+  std::string line;
+  if (!std::getline(in, line) || trimmed(line) != "x,y,pressure,time")
+    throw UsageError(path + ":1: the header must be 'x,y,pressure,time'");
+  std::vector<PenSample> samples;
+  for (int number = 2; std::getline(in, line); ++number) {
+    line = trimmed(line);
+    if (line.empty()) continue;
+    std::istringstream s(line);
+    double v[4];
+    char comma;
+    bool ok = true;
+    for (int i = 0; i < 4 && ok; ++i) {
+      ok = static_cast<bool>(s >> v[i]) && std::isfinite(v[i]);
+      if (ok && i < 3) ok = static_cast<bool>(s >> comma) && comma == ',';
+    }
+    std::string rest;
+    if (!ok || (s >> rest))
+      throw UsageError(path + ":" + std::to_string(number) +
+                       ": expected four finite numbers 'x,y,pressure,time', got '" + line + "'");
+    PenSample p;
+    p.x = v[0];
+    p.y = v[1];
+    p.pressure = v[2];
+    p.time = v[3];
+    samples.push_back(p);
+  }
+  if (samples.empty()) throw UsageError(path + ": the stroke has no samples");
+  return samples;
+}
+
+DrawingPlane parse_plane(const std::string& text) {
+  std::istringstream s(text);
+  double v[6];
+  for (double& x : v)
+    if (!(s >> x) || !std::isfinite(x))
+      throw UsageError("--plane needs six numbers 'px py pz nx ny nz', got '" + text + "'");
+  std::string rest;
+  if (s >> rest) throw UsageError("--plane needs six numbers, got '" + text + "'");
+  DrawingPlane p;
+  p.point = {v[0], v[1], v[2]};
+  p.normal = {v[3], v[4], v[5]};
+  if (dot(p.normal, p.normal) == 0) throw UsageError("--plane: the normal is zero");
+  return p;
+}
+
+double parse_positive(const std::string& name, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && v > 0 && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError("--" + name + " must be a positive number, not '" + text + "'");
+}
+
+void write_hits_csv(const std::string& path, const ProjectedStroke& p) {
+  std::ofstream out(path);
+  if (!out) throw UsageError(path + ": cannot write the file");
+  out << "index,hit,x,y,z,surface,triangle,b1,b2\n";
+  char line[256];
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    const auto& h = p.points[i];
+    if (!h) {
+      std::snprintf(line, sizeof line, "%zu,0,,,,,,,\n", i);
+    } else if (h->triangle >= 0) {
+      std::snprintf(line, sizeof line, "%zu,1,%.17g,%.17g,%.17g,%d,%lld,%.9g,%.9g\n", i, h->point.x,
+                    h->point.y, h->point.z, h->surface, static_cast<long long>(h->triangle), h->b1,
+                    h->b2);
+    } else {
+      std::snprintf(line, sizeof line, "%zu,1,%.17g,%.17g,%.17g,%d,-1,,\n", i, h->point.x,
+                    h->point.y, h->point.z, h->surface);
+    }
+    out << line;
+  }
+  out.flush();
+  if (!out) throw UsageError(path + ": writing failed");
+}
+
+bool ends_with(const std::string& s, const std::string& e) {
+  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
+}
+
+}  // namespace
+
+int run_project(const std::vector<std::string>& argv) {
+  const Arguments args(argv,
+                       {"mesh", "plane", "camera", "stroke", "out", "placement", "on-miss",
+                        "tolerance-px", "label", "bench"},
+                       {});
+  const std::string out_path = args.required("out");
+  if (!ends_with(out_path, ".csv") && !ends_with(out_path, ".sketch.json") &&
+      !ends_with(out_path, ".vtp"))
+    throw UsageError("--out must end in .csv, .sketch.json or .vtp: " + out_path);
+  Stroke stroke;
+  try {
+    stroke.camera = read_camera_file(args.required("camera"));
+    if (auto p = args.value("placement")) stroke.settings.placement = parse_placement(*p);
+    if (auto m = args.value("on-miss")) stroke.settings.on_miss = parse_on_miss(*m);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  if (auto t = args.value("tolerance-px"))
+    stroke.settings.tolerance_px = parse_positive("tolerance-px", *t);
+  stroke.samples = read_stroke_csv(args.required("stroke"));
+  const auto mesh_paths = args.values("mesh");
+  const auto plane_texts = args.values("plane");
+  if (mesh_paths.empty() && plane_texts.empty())
+    throw UsageError("give at least one --mesh or --plane");
+
+  // Surfaces: meshes, then planes, in command-line order.
+  Document doc;
+  Scene scene;
+  for (const std::string& path : mesh_paths) {
+    auto mesh = std::make_shared<const TriangleMesh>(load_mesh_reporting(path).mesh);
+    scene.add_mesh(mesh);
+    doc.meshes.push_back({path, AffineTransform::identity(), file_content_hash(path), nullptr});
+  }
+  for (const std::string& text : plane_texts) {
+    const DrawingPlane plane = parse_plane(text);
+    scene.add_plane(plane);
+    doc.planes.push_back({plane, nullptr});
+  }
+
+  DrawnStroke drawn = draw_stroke(scene, stroke);
+  drawn.label = args.value("label").value_or("");
+  if (auto reps = args.value("bench")) {
+    // Projection + fitting of the whole stroke, repeated: the median on stderr.
+    const int n = static_cast<int>(parse_positive("bench", *reps));
+    std::vector<double> ms;
+    for (int i = 0; i < n; ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      DrawnStroke again = draw_stroke(scene, stroke);
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count());
+      if (again.curve.segments.size() != drawn.curve.segments.size()) return 1;
+    }
+    std::sort(ms.begin(), ms.end());
+    std::fprintf(stderr, "project: bench %d runs, %zu samples: median %.3f ms (min %.3f)\n", n,
+                 stroke.samples.size(), ms[ms.size() / 2], ms.front());
+  }
+  std::fprintf(stderr,
+               "project: %zu samples, %zu hits, %zu pieces, %zu curve segments, "
+               "length %.6g\n",
+               drawn.stroke.samples.size(), drawn.projection.hit_count(),
+               drawn.projection.pieces.size(), drawn.curve.segments.size(), drawn.length());
+
+  if (ends_with(out_path, ".csv")) {
+    write_hits_csv(out_path, drawn.projection);
+    return 0;
+  }
+  doc.strokes.push_back(std::move(drawn));
+  if (ends_with(out_path, ".vtp"))
+    export_document(doc, out_path, ExportFormat::vtp);
+  else
+    save_document(doc, out_path);
+  return 0;
+}
+
+}  // namespace sketch::cli

@@ -1,0 +1,80 @@
+// The drawing surfaces: drawing planes and meshes (mesh + BVH + transform), and the closest hit
+// of a ray across them.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sketch/affine_transform.h"
+#include "sketch/mesh.h"
+#include "sketch/mesh_bvh.h"
+#include "sketch/plane.h"
+#include "sketch/ray.h"
+#include "sketch/surface_hit.h"
+
+namespace sketch {
+
+enum class SurfaceKind { mesh, plane };
+
+/// Which surfaces a ray may land on. Empty `only` means every surface of the allowed kinds.
+struct SurfaceFilter {
+  bool meshes = true;
+  bool planes = true;
+  std::vector<int> only;
+
+  static SurfaceFilter meshes_only() { return {true, false, {}}; }
+  static SurfaceFilter planes_only() { return {false, true, {}}; }
+  bool allows(int surface, SurfaceKind kind) const;
+};
+
+/// Surfaces are numbered 0, 1, 2, ... in the order they are added, meshes and planes alike.
+/// A mesh's BVH is built once in its own frame; rays are moved into that frame, so changing a
+/// mesh's transform never rebuilds anything.
+class Scene {
+ public:
+  int add_mesh(std::shared_ptr<const TriangleMesh> mesh,
+               const AffineTransform& transform = AffineTransform::identity(),
+               const MeshBvh::Options& options = {});
+  /// Shares a BVH built elsewhere (it must have been built over `mesh`).
+  int add_mesh(std::shared_ptr<const TriangleMesh> mesh, std::shared_ptr<const MeshBvh> bvh,
+               const AffineTransform& transform = AffineTransform::identity());
+  int add_plane(const DrawingPlane& plane);
+
+  int surface_count() const { return static_cast<int>(surfaces_.size()); }
+  SurfaceKind kind(int surface) const { return at(surface).kind; }
+  const TriangleMesh& mesh(int surface) const;
+  const DrawingPlane& plane(int surface) const;
+  void set_plane(int surface, const DrawingPlane& plane);
+  const AffineTransform& transform(int surface) const { return at(surface).transform; }
+  /// Moves a mesh (throws std::invalid_argument for a singular transform or a plane).
+  void set_transform(int surface, const AffineTransform& transform);
+
+  /// Closest hit with t > 0 over the surfaces the filter allows.
+  std::optional<SurfaceHit> intersect(const RayD& ray, const SurfaceFilter& filter = {}) const;
+
+  /// The world point and normal of a recorded attachment, with the surface's current transform
+  /// (a mesh point follows its mesh exactly). Returns nullopt when the attachment does not name
+  /// a triangle of that mesh. Planes and the view plane have no attachment to follow. The
+  /// normal follows the triangle's winding (callers orient it towards their viewer).
+  std::optional<SurfaceHit> reattach(const SurfaceHit& hit) const;
+
+ private:
+  struct Surface {
+    SurfaceKind kind;
+    std::shared_ptr<const TriangleMesh> mesh;
+    std::shared_ptr<const MeshBvh> bvh;
+    AffineTransform transform;
+    AffineTransform inverse;
+    DrawingPlane plane;
+  };
+  const Surface& at(int surface) const;
+  std::optional<SurfaceHit> hit_mesh(int index, const Surface& s, const RayD& ray,
+                                     double t_max) const;
+  SurfaceHit mesh_point(int index, const Surface& s, std::uint32_t triangle, double b1,
+                        double b2) const;
+  std::vector<Surface> surfaces_;
+};
+
+}  // namespace sketch

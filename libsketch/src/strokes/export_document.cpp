@@ -1,0 +1,83 @@
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "export_support.h"
+
+namespace sketch {
+
+std::vector<StrokePoints> evaluate_document(const Document& document,
+                                            const ExportOptions& options) {
+  std::vector<StrokePoints> out;
+  out.reserve(document.strokes.size());
+  for (const DrawnStroke& s : document.strokes)
+    out.push_back(evaluate_curve(s.curve, s.projection, s.width, options.points_per_segment));
+  return out;
+}
+
+std::string number_text(double v) {
+  char buf[40];
+  for (int precision = 15; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+ExportFormat parse_export_format(const std::string& name) {
+  if (name == "vtp") return ExportFormat::vtp;
+  if (name == "obj") return ExportFormat::obj;
+  if (name == "csv") return ExportFormat::csv;
+  if (name == "mrk.json") return ExportFormat::markups;
+  throw std::invalid_argument("export format must be vtp, obj, csv or mrk.json, not '" + name +
+                              "'");
+}
+
+ExportFormat export_format_of(const std::string& path) {
+  auto ends = [&](const std::string& e) {
+    return path.size() >= e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
+  };
+  if (ends(".mrk.json")) return ExportFormat::markups;
+  if (ends(".vtp")) return ExportFormat::vtp;
+  if (ends(".obj")) return ExportFormat::obj;
+  if (ends(".csv")) return ExportFormat::csv;
+  throw std::invalid_argument(path + ": unknown export file type (.vtp, .obj, .csv, .mrk.json)");
+}
+
+void export_document(const Document& document, const std::string& path, ExportFormat format,
+                     const ExportOptions& options) {
+  std::ostringstream text;
+  switch (format) {
+    case ExportFormat::vtp:
+      write_vtp(document, text, options);
+      break;
+    case ExportFormat::obj:
+      write_obj(document, text, options);
+      break;
+    case ExportFormat::csv:
+      write_csv(document, text, options);
+      break;
+    case ExportFormat::markups:
+      write_markups(document, text, options);
+      break;
+  }
+  const std::string temp = path + ".partial";
+  {
+    std::ofstream out(temp, std::ios::binary);
+    if (!out) throw std::runtime_error(path + ": cannot write the file");
+    out << text.str();
+    out.flush();
+    if (!out) {
+      std::remove(temp.c_str());
+      throw std::runtime_error(path + ": writing failed");
+    }
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    std::remove(temp.c_str());
+    throw std::runtime_error(path + ": cannot replace the file");
+  }
+}
+
+}  // namespace sketch

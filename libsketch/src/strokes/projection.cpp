@@ -1,0 +1,137 @@
+#include "sketch/projection.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sketch {
+
+std::size_t ProjectedStroke::hit_count() const {
+  return static_cast<std::size_t>(
+      std::count_if(points.begin(), points.end(), [](const auto& p) { return p.has_value(); }));
+}
+
+StrokeProjector::StrokeProjector(const Scene& scene, const Camera& camera,
+                                 const StrokeSettings& settings)
+    : scene_(scene), camera_(camera), settings_(settings), frame_(camera.frame()) {
+  mesh_filter_ = SurfaceFilter::meshes_only();
+  plane_filter_ = SurfaceFilter::planes_only();
+  mesh_filter_.only = plane_filter_.only = any_filter_.only = settings.surfaces;
+}
+
+double StrokeProjector::depth_of(const Vec3d& p) const {
+  return dot(p - camera_.position, frame_.w);
+}
+
+std::optional<SurfaceHit> StrokeProjector::on_view_plane(const RayD& ray, double depth) const {
+  // The plane {p : (p - position) . w = depth}, facing the camera.
+  const double denom = dot(ray.direction, frame_.w);
+  if (!(denom > 0)) return std::nullopt;
+  const double t = (depth - dot(ray.origin - camera_.position, frame_.w)) / denom;
+  if (!(t > 0) || !std::isfinite(t)) return std::nullopt;
+  SurfaceHit h;
+  h.surface = kViewPlane;
+  h.t = t;
+  h.point = ray.at(t);
+  h.normal = -frame_.w;
+  return h;
+}
+
+std::optional<SurfaceHit> StrokeProjector::cast(const RayD& ray) const {
+  switch (settings_.placement) {
+    case Placement::meshes:
+      return scene_.intersect(ray, mesh_filter_);
+    case Placement::plane:
+      return scene_.intersect(ray, plane_filter_);
+    case Placement::meshes_then_plane:
+      if (auto h = scene_.intersect(ray, mesh_filter_)) return h;
+      return scene_.intersect(ray, plane_filter_);
+    case Placement::first_hit_depth:
+      return scene_.intersect(ray, any_filter_);
+  }
+  return std::nullopt;
+}
+
+void StrokeProjector::append(std::size_t index, const std::optional<SurfaceHit>& point,
+                             bool new_piece) {
+  result_.points[index] = point;
+  if (!point) {
+    piece_open_ = false;
+    return;
+  }
+  if (!piece_open_ || new_piece || result_.pieces.empty()) {
+    result_.pieces.push_back({index, index});
+    piece_open_ = true;
+  } else {
+    result_.pieces.back().last = index;
+  }
+}
+
+std::size_t StrokeProjector::add(const PenSample& sample) {
+  const std::size_t index = samples_.size();
+  samples_.push_back(sample);
+  result_.points.emplace_back();
+  const RayD ray = camera_.ray(sample.x, sample.y);
+
+  if (settings_.placement == Placement::first_hit_depth) {
+    if (view_depth_) {
+      append(index, on_view_plane(ray, *view_depth_), false);
+      return index;
+    }
+    auto hit = cast(ray);
+    if (!hit) return index;
+    // The plane is found: every sample so far lands on it.
+    view_depth_ = depth_of(hit->point);
+    result_.pieces.clear();
+    piece_open_ = false;
+    for (std::size_t i = 0; i < index; ++i) {
+      const PenSample& s = samples_[i];
+      append(i, on_view_plane(camera_.ray(s.x, s.y), *view_depth_), false);
+    }
+    SurfaceHit on_plane = *hit;  // exactly on the plane by construction: keep it, unattached
+    on_plane.surface = kViewPlane;
+    on_plane.triangle = -1;
+    on_plane.b1 = on_plane.b2 = 0;
+    on_plane.normal = -frame_.w;
+    append(index, on_plane, false);
+    return 0;
+  }
+
+  auto hit = cast(ray);
+  if (hit) {
+    bool jump = false;
+    const double depth = depth_of(hit->point);
+    if (piece_open_ && last_hit_depth_ && index > 0) {
+      const PenSample& prev = samples_[index - 1];
+      const double moved = std::hypot(sample.x - prev.x, sample.y - prev.y);
+      const double allowed = settings_.depth_jump_px *
+                             camera_.pixel_footprint(std::max(*last_hit_depth_, 0.0)) *
+                             std::max(1.0, moved);
+      jump = std::abs(depth - *last_hit_depth_) > allowed;
+    }
+    last_hit_depth_ = depth;
+    append(index, hit, jump);
+    return index;
+  }
+  if (settings_.on_miss == OnMiss::plane && piece_open_ && last_hit_depth_) {
+    append(index, on_view_plane(ray, *last_hit_depth_), false);
+    return index;
+  }
+  append(index, std::nullopt, false);
+  return index;
+}
+
+ProjectedStroke project_stroke(const Scene& scene, const Stroke& stroke) {
+  StrokeProjector projector(scene, stroke.camera, stroke.settings);
+  for (const PenSample& s : stroke.samples)
+    projector.add(s);
+  return projector.take();
+}
+
+Vec3d display_point(const SurfaceHit& hit, const Camera& camera, const StrokeSettings& settings) {
+  if (hit.surface == kViewPlane) return hit.point;
+  const double depth = dot(hit.point - camera.position, camera.frame().w);
+  return hit.point +
+         hit.normal * (settings.display_offset_px * camera.pixel_footprint(std::max(depth, 0.0)));
+}
+
+}  // namespace sketch

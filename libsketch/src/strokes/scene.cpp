@@ -1,0 +1,142 @@
+#include "sketch/scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace sketch {
+
+bool SurfaceFilter::allows(int surface, SurfaceKind kind) const {
+  if (kind == SurfaceKind::mesh && !meshes) return false;
+  if (kind == SurfaceKind::plane && !planes) return false;
+  return only.empty() || std::find(only.begin(), only.end(), surface) != only.end();
+}
+
+int Scene::add_mesh(std::shared_ptr<const TriangleMesh> mesh, const AffineTransform& transform,
+                    const MeshBvh::Options& options) {
+  if (!mesh) throw std::invalid_argument("Scene::add_mesh: no mesh");
+  auto bvh = std::make_shared<const MeshBvh>(*mesh, options);
+  return add_mesh(std::move(mesh), std::move(bvh), transform);
+}
+
+int Scene::add_mesh(std::shared_ptr<const TriangleMesh> mesh, std::shared_ptr<const MeshBvh> bvh,
+                    const AffineTransform& transform) {
+  if (!mesh || !bvh) throw std::invalid_argument("Scene::add_mesh: no mesh or no BVH");
+  if (&bvh->mesh() != mesh.get())
+    throw std::invalid_argument("Scene::add_mesh: the BVH was built over another mesh");
+  Surface s{SurfaceKind::mesh, std::move(mesh), std::move(bvh), transform, transform.inverse(), {}};
+  surfaces_.push_back(std::move(s));
+  return surface_count() - 1;
+}
+
+int Scene::add_plane(const DrawingPlane& plane) {
+  if (!is_finite(plane.normal) || !is_finite(plane.point) || dot(plane.normal, plane.normal) == 0)
+    throw std::invalid_argument("Scene::add_plane: the plane needs a finite point and normal");
+  Surface s{SurfaceKind::plane, nullptr, nullptr, {}, {}, plane};
+  surfaces_.push_back(std::move(s));
+  return surface_count() - 1;
+}
+
+const Scene::Surface& Scene::at(int surface) const {
+  if (surface < 0 || surface >= surface_count())
+    throw std::out_of_range("Scene: no surface " + std::to_string(surface));
+  return surfaces_[static_cast<std::size_t>(surface)];
+}
+
+const TriangleMesh& Scene::mesh(int surface) const {
+  const Surface& s = at(surface);
+  if (s.kind != SurfaceKind::mesh)
+    throw std::invalid_argument("Scene: surface " + std::to_string(surface) + " is a plane");
+  return *s.mesh;
+}
+
+const DrawingPlane& Scene::plane(int surface) const {
+  const Surface& s = at(surface);
+  if (s.kind != SurfaceKind::plane)
+    throw std::invalid_argument("Scene: surface " + std::to_string(surface) + " is a mesh");
+  return s.plane;
+}
+
+void Scene::set_plane(int surface, const DrawingPlane& plane) {
+  (void)this->plane(surface);
+  surfaces_[static_cast<std::size_t>(surface)].plane = plane;
+}
+
+void Scene::set_transform(int surface, const AffineTransform& transform) {
+  (void)mesh(surface);
+  const AffineTransform inverse = transform.inverse();  // throws before changing anything
+  Surface& s = surfaces_[static_cast<std::size_t>(surface)];
+  s.transform = transform;
+  s.inverse = inverse;
+}
+
+SurfaceHit Scene::mesh_point(int index, const Surface& s, std::uint32_t triangle, double b1,
+                             double b2) const {
+  const auto& tri = s.mesh->triangles[triangle];
+  const Vec3d v0(s.mesh->positions[tri[0]]), v1(s.mesh->positions[tri[1]]),
+      v2(s.mesh->positions[tri[2]]);
+  SurfaceHit h;
+  h.surface = index;
+  h.triangle = triangle;
+  h.b1 = b1;
+  h.b2 = b2;
+  h.point = s.transform.apply_point(v0 * (1 - b1 - b2) + v1 * b1 + v2 * b2);
+  const Vec3d n = s.transform.apply_normal(cross(v1 - v0, v2 - v0));
+  const double len = length(n);
+  h.normal = len > 0 ? n / len : Vec3d{0, 0, 0};
+  return h;
+}
+
+std::optional<SurfaceHit> Scene::hit_mesh(int index, const Surface& s, const RayD& ray,
+                                          double t_max) const {
+  // The direction is moved without normalising, so t means the same in both frames.
+  const RayD local{s.inverse.apply_point(ray.origin), s.inverse.apply_vector(ray.direction)};
+  Ray r = local.to_float();
+  if (std::isfinite(t_max)) r.t_max = static_cast<float>(t_max);
+  const auto hit = s.bvh->closest_hit(r);
+  if (!hit) return std::nullopt;
+  SurfaceHit h = mesh_point(index, s, hit->triangle, hit->b1, hit->b2);
+  h.t = hit->t;
+  return h;
+}
+
+std::optional<SurfaceHit> Scene::intersect(const RayD& ray, const SurfaceFilter& filter) const {
+  std::optional<SurfaceHit> best;
+  double best_t = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < surface_count(); ++i) {
+    const Surface& s = surfaces_[static_cast<std::size_t>(i)];
+    if (!filter.allows(i, s.kind)) continue;
+    std::optional<SurfaceHit> h;
+    if (s.kind == SurfaceKind::mesh) {
+      h = hit_mesh(i, s, ray, best_t);
+    } else if (auto t = intersect_plane(ray, s.plane)) {
+      h = SurfaceHit{};
+      h->surface = i;
+      h->t = *t;
+      h->point = ray.at(*t);
+      h->normal = normalize(s.plane.normal);
+    }
+    if (h && h->t < best_t) {
+      best_t = h->t;
+      best = h;
+    }
+  }
+  if (best && dot(best->normal, ray.direction) > 0) best->normal = -best->normal;
+  return best;
+}
+
+std::optional<SurfaceHit> Scene::reattach(const SurfaceHit& hit) const {
+  if (hit.surface < 0 || hit.surface >= surface_count()) return std::nullopt;
+  const Surface& s = surfaces_[static_cast<std::size_t>(hit.surface)];
+  if (s.kind != SurfaceKind::mesh) return std::nullopt;
+  if (hit.triangle < 0 || static_cast<std::size_t>(hit.triangle) >= s.mesh->triangle_count())
+    return std::nullopt;
+  SurfaceHit h =
+      mesh_point(hit.surface, s, static_cast<std::uint32_t>(hit.triangle), hit.b1, hit.b2);
+  h.t = hit.t;
+  return h;
+}
+
+}  // namespace sketch
