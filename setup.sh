@@ -28,5 +28,11 @@ case "$mode" in
       -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF -DSKETCH_BUILD_BENCH=OFF
     cmake --build build-asan -j "$jobs"
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit
+    # libFuzzer targets of the tablet layer (clang only), about 20 s in all.
+    cmake -S . -B build-fuzz -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+      -DSKETCH_BUILD_FUZZ=ON -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF \
+      -DSKETCH_BUILD_BENCH=OFF
+    cmake --build build-fuzz -j "$jobs"
+    ctest --test-dir build-fuzz --output-on-failure -L fuzz
     ;;
 esac

@@ -11,7 +11,10 @@ add_library(sketch
   src/mesh_bvh.cpp
   src/off_file.cpp
   src/plane.cpp
+  src/plane_fit.cpp
+  src/stroke_csv.cpp
   src/triangle.cpp
+  src/wide_bvh.cpp
 )
 add_library(sketch::sketch ALIAS sketch)
 target_include_directories(sketch PUBLIC
@@ -19,6 +22,25 @@ target_include_directories(sketch PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_features(sketch PUBLIC cxx_std_20)
 target_compile_options(sketch PRIVATE -Wall -Wextra -Wpedantic)
+# No fused multiply-add contraction: the watertight test relies on each product and difference
+# rounding on its own (with FMA, neighbouring triangles round a shared edge differently).
+target_compile_options(sketch PRIVATE -ffp-contract=off)
+# Parallel BVH build.
+find_package(TBB REQUIRED)
+target_link_libraries(sketch PRIVATE TBB::tbb)
+# SIMD level of the BVH traversal: sse4 (x86-64-v2, runs on any x86-64 CPU of the last decade)
+# or avx2 (x86-64-v3: AVX2/FMA; MeshBvh refuses to build on a CPU without it).
+set(SKETCH_SIMD "sse4" CACHE STRING "SIMD level of libsketch: sse4 (portable default) or avx2")
+set_property(CACHE SKETCH_SIMD PROPERTY STRINGS sse4 avx2)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(SKETCH_SIMD STREQUAL "avx2")
+    target_compile_options(sketch PRIVATE -march=x86-64-v3)
+  elseif(SKETCH_SIMD STREQUAL "sse4")
+    target_compile_options(sketch PRIVATE -march=x86-64-v2)
+  else()
+    message(FATAL_ERROR "SKETCH_SIMD must be sse4 or avx2, not '${SKETCH_SIMD}'")
+  endif()
+endif()
 set_target_properties(sketch PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sketch)
 
 install(TARGETS sketch EXPORT sketchTargets
@@ -37,4 +59,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sketchConfig.cmake
 # Parts of the core kept in their own folders add their sources to the same library.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tablet/CMakeLists.txt)
   add_subdirectory(src/tablet)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/strokes/CMakeLists.txt)
+  add_subdirectory(src/strokes)
 endif()

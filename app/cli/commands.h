@@ -9,5 +9,13 @@ namespace sketch::cli {
 
 int run_raycast(const std::vector<std::string>& args);
 int run_info(const std::vector<std::string>& args);
+int run_hid(const std::vector<std::string>& args);  // hid list|replay|record (docs/tablet.md)
+// Strokes into curves (docs/strokes.md).
+int run_project(const std::vector<std::string>& args);
+int run_fit(const std::vector<std::string>& args);
+int run_export(const std::vector<std::string>& args);
+// Defined in app/bench, present when built with SKETCH_BUILD_BENCH (SKETCH_HAVE_BENCH).
+int run_bench(const std::vector<std::string>& args);
+int run_bench_mesh(const std::vector<std::string>& args);
 
 }  // namespace sketch::cli

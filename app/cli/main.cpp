@@ -6,6 +6,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
+#include "sketch/document.h"
 #include "sketch/off_file.h"
 
 namespace {
@@ -19,6 +20,31 @@ constexpr const char* kUsage =
     "      '1 t triangle b1 b2' for a hit, '0 -1 -1 0 0' for a miss ('1'/'0' with --any-hit)\n"
     "  info --mesh M\n"
     "      triangle count, bounds and BVH statistics for both builders\n"
+    "  hid list [--all]\n"
+    "      pen tablets (HID usage page 0x0D) and their pen reports\n"
+    "  hid replay FILE.hid [--viewport W H] [--out samples.csv] [--rotation 0|90|180|270]\n"
+    "             [--stretch] [--area \"u0 v0 u1 v1\"] [--pressure-gamma G]\n"
+    "      decode a hid-recorder capture: 'time,u,v,pressure,tilt_x,tilt_y,in_range,tip,\n"
+    "      eraser,barrel' (+ ',x,y' display coordinates with --viewport) per pen report\n"
+    "  hid record --device /dev/hidrawN --seconds N --out FILE.hid\n"
+    "      capture a device's reports in hid-recorder format (docs/tablet.md)\n"
+    "  project --mesh M... [--plane \"px py pz nx ny nz\"]... --camera C --stroke S --out O\n"
+    "          [--placement meshes|plane|meshes-then-plane|first-hit-depth]\n"
+    "          [--on-miss split|plane] [--tolerance-px T] [--label L] [--bench N]\n"
+    "      project a stroke (CSV x,y,pressure,time) into the scene; O is .csv (one row per\n"
+    "      sample: index,hit,x,y,z,surface,triangle,b1,b2), .sketch.json or .vtp\n"
+    "  fit DOC [--tolerance-px T] [--reproject] --out DOC2\n"
+    "      refit every stroke from its retained points (or its raw samples, --reproject)\n"
+    "  export DOC [--format vtp|obj|csv|mrk.json] [--coordinates LPS|RAS] --out F\n"
+    "      the document's curves as VTK PolyData, OBJ, CSV or 3D Slicer markups\n"
+#ifdef SKETCH_HAVE_BENCH
+    "  bench --mesh M [--rays R | --kind stroke|mixed|random --count N] [--engines a,b,...]\n"
+    "        [--threads T] [--build-threads B] [--reps K] [--edge-rays E] [--json]\n"
+    "      the same rays through sketch, Embree, CGAL and VTK (docs/performance.md)\n"
+    "  bench-mesh --mesh M --out O.ply [--subdivide 4,3]\n"
+    "      a bigger mesh for the bench: each step splits every triangle in 4 (edge midpoints)\n"
+    "      or 3 (centroid)\n"
+#endif
     "\n"
     "meshes: .ply .obj .stl .vtp .vtk .off\n";
 
@@ -35,12 +61,23 @@ int main(int argc, char** argv) {
   try {
     if (command == "raycast") return sketch::cli::run_raycast(args);
     if (command == "info") return sketch::cli::run_info(args);
+    if (command == "hid") return sketch::cli::run_hid(args);
+    if (command == "project") return sketch::cli::run_project(args);
+    if (command == "fit") return sketch::cli::run_fit(args);
+    if (command == "export") return sketch::cli::run_export(args);
+#ifdef SKETCH_HAVE_BENCH
+    if (command == "bench") return sketch::cli::run_bench(args);
+    if (command == "bench-mesh") return sketch::cli::run_bench_mesh(args);
+#endif
     std::fprintf(stderr, "sketch3d-cli: unknown command '%s'\n\n%s", command.c_str(), kUsage);
     return 2;
   } catch (const sketch::cli::UsageError& e) {
     std::fprintf(stderr, "sketch3d-cli %s: %s\n", command.c_str(), e.what());
     return 2;
   } catch (const sketch::MeshFileError& e) {
+    std::fprintf(stderr, "sketch3d-cli %s: %s\n", command.c_str(), e.what());
+    return 2;
+  } catch (const sketch::DocumentError& e) {
     std::fprintf(stderr, "sketch3d-cli %s: %s\n", command.c_str(), e.what());
     return 2;
   } catch (const std::exception& e) {

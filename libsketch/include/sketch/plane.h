@@ -18,6 +18,7 @@ struct DrawingPlane {
   double half_height = 0;
 
   bool bounded() const { return half_width > 0 && half_height > 0; }
+  bool operator==(const DrawingPlane&) const = default;
   /// Unit in-plane axes (u along u_axis projected into the plane, v = n x u).
   void axes(Vec3d& u, Vec3d& v) const;
 };
@@ -25,5 +26,16 @@ struct DrawingPlane {
 /// Ray parameter t > 0 where the ray meets the plane (or its rectangle), if it does.
 /// A ray parallel to the plane misses, also when it lies in it.
 std::optional<double> intersect_plane(const RayD& ray, const DrawingPlane& plane);
+
+}  // namespace sketch
+
+#include <span>
+
+namespace sketch {
+
+/// The least-squares plane through `points` (the normal is the direction of least spread:
+/// the smallest eigenvector of their covariance), through their centroid. Unbounded. Throws
+/// std::invalid_argument for fewer than 3 points or points that are all (nearly) collinear.
+DrawingPlane fit_plane(std::span<const Vec3d> points);
 
 }  // namespace sketch

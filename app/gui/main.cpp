@@ -1,0 +1,90 @@
+// sketch3d [--mesh FILE]... [DOCUMENT.sketch.json]
+//   Opens the document (a new one if the file does not exist) with those meshes; Ctrl+S saves
+//   to that path. With no arguments, opens the bundled sample scan with a drawing plane.
+// Options for demos, measurements and tests:
+//   --replay STROKE.csv   draw a stroke file (x,y,pressure,time) into the view once loaded,
+//                         then log the per-sample latency
+//   --screenshot OUT.png  save the view once loaded (after --replay)
+//   --quit                quit after the above
+#include <QVTKOpenGLNativeWidget.h>
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include <cstdio>
+
+#include "document_files.h"
+#include "main_window.h"
+#include "replay.h"
+#include "session.h"
+
+namespace {
+
+QString sample_scan() {
+  const QString env = qEnvironmentVariable("SKETCH3D_RESOURCES");
+  const QStringList roots = {env, QCoreApplication::applicationDirPath() + "/../share/sketch3d",
+                             QStringLiteral(SKETCH_SOURCE_RESOURCES)};
+  for (const QString& root : roots) {
+    const QString path = root + "/sample/dragon.ply";
+    if (!root.isEmpty() && QFileInfo::exists(path)) return path;
+  }
+  return {};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setApplicationName("sketch3d");
+  QApplication::setOrganizationName("sketch3d");
+
+  QCommandLineParser parser;
+  parser.setApplicationDescription("Draw in 3D on planes and on scanned meshes.");
+  parser.addHelpOption();
+  QCommandLineOption mesh("mesh", "Open a mesh (PLY, OBJ, STL, VTP, VTK, OFF).", "FILE");
+  QCommandLineOption replay("replay", "Draw a stroke file (x,y,pressure,time).", "STROKE.csv");
+  QCommandLineOption shot("screenshot", "Save a PNG of the view once loaded.", "OUT.png");
+  QCommandLineOption quit("quit", "Quit after --replay/--screenshot.");
+  parser.addOptions({mesh, replay, shot, quit});
+  parser.addPositionalArgument("document", "A .sketch.json document (created if missing).");
+  parser.process(app);
+
+  sketch::gui::MainWindow window;
+  window.show();
+  const QStringList meshes = parser.values(mesh);
+  const QStringList docs = parser.positionalArguments();
+  bool recovered = false;
+  if (docs.isEmpty() && meshes.isEmpty()) recovered = window.files().offer_recovery();
+  if (recovered) {
+  } else if (!docs.isEmpty() && QFileInfo::exists(docs[0])) {
+    window.files().open(docs[0], meshes);
+  } else if (!docs.isEmpty() || !meshes.isEmpty()) {
+    window.files().new_document(meshes, docs.value(0), meshes.isEmpty());
+  } else {
+    const QString sample = sample_scan();
+    if (sample.isEmpty()) std::fprintf(stderr, "sketch3d: the bundled sample scan was not found\n");
+    window.files().new_document(sample.isEmpty() ? QStringList{} : QStringList{sample}, {}, true);
+  }
+
+  if (parser.isSet(replay) || parser.isSet(shot) || parser.isSet(quit)) {
+    const QString stroke = parser.value(replay), png = parser.value(shot);
+    const bool quit_after = parser.isSet(quit);
+    QObject::connect(
+        &window.files(), &sketch::gui::DocumentFiles::opened, &window,
+        [&, stroke, png, quit_after] {
+          int status = 0;
+          if (!stroke.isEmpty() && !sketch::gui::replay_stroke_file(window, stroke)) status = 1;
+          if (!png.isEmpty() && !window.save_screenshot(png)) {
+            std::fprintf(stderr, "sketch3d: cannot write %s\n", qPrintable(png));
+            status = 1;
+          }
+          if (quit_after) QTimer::singleShot(0, [status] { QApplication::exit(status); });
+        },
+        Qt::QueuedConnection);
+  }
+  return QApplication::exec();
+}

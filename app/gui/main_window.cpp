@@ -1,0 +1,338 @@
+#include "main_window.h"
+
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QColorDialog>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QLabel>
+#include <QMenuBar>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "document_commands.h"
+#include "document_files.h"
+#include "plane_gizmo.h"
+#include "plane_panel.h"
+#include "scan_jobs.h"
+#include "session.h"
+#include "sketch/curve.h"
+#include "stroke_tool.h"
+#include "strokes_panel.h"
+
+namespace sketch::gui {
+
+MainWindow::MainWindow()
+    : session_(std::make_unique<Session>()),
+      view_(new SketchView(this)),
+      triangles_label_(new QLabel),
+      stroke_label_(new QLabel),
+      cursor_label_(new QLabel) {
+  setCentralWidget(view_);
+  actors_ = std::make_unique<SceneActors>(view_->renderer());
+  jobs_ = new ScanJobs(statusBar());
+  files_ = new DocumentFiles(*session_, *jobs_, this);
+  stroke_tool_ = std::make_unique<StrokeTool>(*session_, *actors_, *view_);
+  strokes_panel_ = new StrokesPanel(*session_, this);
+  plane_panel_ = new PlanePanel(
+      *session_, [this] { return view_->camera(); }, [this] { return strokes_panel_->selected(); },
+      this);
+  addDockWidget(Qt::RightDockWidgetArea, strokes_panel_);
+  addDockWidget(Qt::RightDockWidgetArea, plane_panel_);
+  gizmo_ = std::make_unique<PlaneGizmo>(
+      view_->interactor(), [this](const DrawingPlane& plane, bool finished) {
+        if (!finished) return;
+        std::vector<DocumentPlane> planes = session_->document().planes;
+        if (planes.empty()) return;
+        planes[session_->active_plane].plane = plane;
+        session_->undo_stack()->push(new SetPlanesCommand(*session_, planes, tr("Move plane")));
+      });
+
+  build_menus();
+  build_toolbar();
+  build_status_bar();
+  // One window: shortcuts work wherever the focus is (line edits still take their own keys).
+  for (QAction* a : findChildren<QAction*>())
+    a->setShortcutContext(Qt::ApplicationShortcut);
+
+  connect(view_, &SketchView::stroke_started, this,
+          [this](const PenSample& s, const Camera& c) { stroke_tool_->begin(s, c); });
+  connect(view_, &SketchView::stroke_sample, this,
+          [this](const PenSample& s) { stroke_tool_->add(s); });
+  connect(view_, &SketchView::stroke_finished, this, [this] { stroke_tool_->finish(); });
+  connect(view_, &SketchView::picked, this, &MainWindow::on_picked);
+  connect(view_, &SketchView::hovered, this, &MainWindow::on_hovered);
+  connect(stroke_tool_.get(), &StrokeTool::stroke_added, this, [this](std::size_t i) {
+    const LatencyStats l = stroke_tool_->last_latency();
+    stroke_label_->setText(tr("last stroke: %1 ms project + fit, per sample p50 %2 ms, p95 %3 ms")
+                               .arg(stroke_tool_->last_stroke_ms(), 0, 'f', 2)
+                               .arg(l.p50_ms, 0, 'f', 2)
+                               .arg(l.p95_ms, 0, 'f', 2));
+    strokes_panel_->select(i);
+  });
+  connect(stroke_tool_.get(), &StrokeTool::stroke_missed, this,
+          [this] { statusBar()->showMessage(tr("The stroke missed every surface"), 4000); });
+  connect(session_.get(), &Session::meshes_changed, this, &MainWindow::on_meshes_changed);
+  connect(session_.get(), &Session::planes_changed, this, &MainWindow::on_planes_changed);
+  connect(session_.get(), &Session::strokes_changed, this, &MainWindow::on_strokes_changed);
+  connect(strokes_panel_, &StrokesPanel::selection_changed, this, &MainWindow::on_strokes_changed);
+  connect(session_->undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::update_title);
+  connect(files_, &DocumentFiles::opened, this, [this] {
+    view_->camera_controller().reset(session_->bounds());
+    update_title();
+    view_->render();
+  });
+  connect(files_, &DocumentFiles::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  connect(plane_panel_, &PlanePanel::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  update_title();
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::build_menus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(
+      tr("&New"), this,
+      [this] {
+        if (files_->may_close()) files_->new_document({}, {}, true);
+      },
+      QKeySequence::New);
+  file->addAction(tr("&Open…"), files_, &DocumentFiles::open_dialog, QKeySequence::Open);
+  file->addAction(tr("Open &mesh…"), files_, &DocumentFiles::open_mesh_dialog,
+                  QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  QMenu* recent = file->addMenu(tr("Open &recent"));
+  connect(recent, &QMenu::aboutToShow, this, [this, recent] { files_->fill_recent_menu(recent); });
+  files_->fill_recent_menu(recent);
+  file->addSeparator();
+  file->addAction(tr("&Save"), files_, &DocumentFiles::save, QKeySequence::Save);
+  file->addAction(tr("Save &as…"), files_, &DocumentFiles::save_as, QKeySequence::SaveAs);
+  file->addAction(tr("&Export curves…"), files_, &DocumentFiles::export_curves,
+                  QKeySequence(Qt::CTRL | Qt::Key_E));
+  file->addAction(tr("Save screens&hot…"), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "sketch3d.png",
+                                                      tr("PNG images (*.png)"));
+    if (!path.isEmpty() && !save_screenshot(path))
+      statusBar()->showMessage(tr("Cannot write %1").arg(path), 6000);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = session_->undo_stack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = session_->undo_stack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addAction(
+      tr("&Delete stroke"), this,
+      [this] {
+        if (const auto sel = strokes_panel_->selected())
+          session_->undo_stack()->push(new DeleteStrokeCommand(*session_, *sel));
+      },
+      QKeySequence::Delete);
+  edit->addAction(tr("Pressure &curve…"), this, [this] {
+    bool ok = false;
+    const double g = QInputDialog::getDouble(this, tr("Pressure curve"),
+                                             tr("Exponent (1 linear, <1 softer, >1 firmer)"),
+                                             view_->pressure_gamma(), 0.2, 5.0, 2, &ok);
+    if (ok) view_->set_pressure_gamma(g);
+  });
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(
+      tr("&Reset view"), this,
+      [this] {
+        view_->camera_controller().reset(session_->bounds());
+        view_->render();
+      },
+      QKeySequence(Qt::Key_Home));
+  const std::pair<QString, ViewPreset> presets[] = {{tr("&Front"), ViewPreset::front},
+                                                    {tr("&Side"), ViewPreset::right},
+                                                    {tr("&Top"), ViewPreset::top},
+                                                    {tr("&Back"), ViewPreset::back}};
+  int key = Qt::Key_1;
+  for (const auto& [name, preset] : presets) {
+    view->addAction(
+        name, this,
+        [this, p = preset] {
+          view_->camera_controller().preset(p, session_->bounds());
+          view_->render();
+        },
+        QKeySequence(key++));
+  }
+  QAction* ribbon = view->addAction(tr("Strokes as &ribbons"));
+  ribbon->setCheckable(true);
+  connect(ribbon, &QAction::toggled, this,
+          [this](bool on) { set_stroke_style(on ? StrokeStyle::ribbon : StrokeStyle::tube); });
+  view->addAction(strokes_panel_->toggleViewAction());
+  view->addAction(plane_panel_->toggleViewAction());
+}
+
+void MainWindow::build_toolbar() {
+  QToolBar* bar = addToolBar(tr("Tools"));
+  bar->setObjectName("tools");
+  modes_ = new QActionGroup(this);
+  const std::pair<QString, ToolMode> modes[] = {{tr("Draw"), ToolMode::draw},
+                                                {tr("Plane"), ToolMode::plane},
+                                                {tr("Select"), ToolMode::select},
+                                                {tr("Erase"), ToolMode::erase}};
+  const char* keys[] = {"D", "P", "S", "E"};
+  int k = 0;
+  for (const auto& [name, mode] : modes) {
+    QAction* a = bar->addAction(name, this, [this, m = mode] { set_mode(m); });
+    a->setCheckable(true);
+    a->setChecked(mode == ToolMode::draw);
+    a->setShortcut(QKeySequence(keys[k++]));
+    a->setData(static_cast<int>(mode));
+    modes_->addAction(a);
+  }
+  bar->addSeparator();
+  placement_ = new QComboBox;
+  placement_->addItem(tr("Onto meshes"), static_cast<int>(Placement::meshes));
+  placement_->addItem(tr("Onto plane"), static_cast<int>(Placement::plane));
+  placement_->addItem(tr("Meshes, else plane"), static_cast<int>(Placement::meshes_then_plane));
+  placement_->addItem(tr("Depth of first hit"), static_cast<int>(Placement::first_hit_depth));
+  placement_->setCurrentIndex(2);
+  session_->settings.placement = Placement::meshes_then_plane;
+  connect(placement_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this](int i) {
+    session_->settings.placement = static_cast<Placement>(placement_->itemData(i).toInt());
+  });
+  bar->addWidget(placement_);
+  bar->addAction(tr("Colour"), this, [this] {
+    const Color c = session_->color;
+    const QColor q = QColorDialog::getColor(QColor::fromRgbF(c.r, c.g, c.b), this);
+    if (q.isValid()) session_->color = {q.redF(), q.greenF(), q.blueF()};
+  });
+  bar->addAction(tr("Reset view"), this, [this] {
+    view_->camera_controller().reset(session_->bounds());
+    view_->render();
+  });
+}
+
+void MainWindow::build_status_bar() {
+  statusBar()->addPermanentWidget(cursor_label_);
+  statusBar()->addPermanentWidget(stroke_label_);
+  statusBar()->addPermanentWidget(triangles_label_);
+}
+
+void MainWindow::set_mode(ToolMode mode) {
+  view_->set_mode(mode);
+  for (QAction* a : modes_->actions())
+    if (a->data().toInt() == static_cast<int>(mode)) a->setChecked(true);
+  on_planes_changed();
+}
+
+void MainWindow::set_stroke_style(StrokeStyle style) {
+  style_ = style;
+  on_strokes_changed();
+}
+
+bool MainWindow::save_screenshot(const QString& path) {
+  view_->render();
+  return view_->grabFramebuffer().save(path, "PNG");
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!files_->may_close()) {
+    event->ignore();
+    return;
+  }
+  jobs_->wait();
+  files_->remove_recovery();
+  event->accept();
+}
+
+void MainWindow::on_meshes_changed() {
+  actors_->clear_meshes();
+  std::size_t triangles = 0;
+  double build_ms = 0;
+  for (const LoadedScan& s : session_->scans()) {
+    actors_->add_mesh(s.surface);
+    triangles += s.mesh->triangle_count();
+    build_ms += s.build_ms;
+  }
+  // Meshes are drawn where their transforms put them.
+  triangles_label_->setText(tr("%1 triangles, BVH %2 ms").arg(triangles).arg(build_ms, 0, 'f', 1));
+  if (first_frame_ && !session_->scans().empty()) {
+    view_->camera_controller().reset(session_->bounds());
+    first_frame_ = false;
+  }
+  on_planes_changed();
+  view_->render();
+}
+
+void MainWindow::on_planes_changed() {
+  std::vector<DrawingPlane> planes;
+  for (const DocumentPlane& p : session_->document().planes)
+    planes.push_back(p.plane);
+  actors_->set_planes(planes, session_->active_plane, session_->bounds());
+  if (view_->mode() == ToolMode::plane && !planes.empty())
+    gizmo_->show(planes[session_->active_plane], session_->bounds());
+  else
+    gizmo_->hide();
+  view_->render();
+}
+
+void MainWindow::on_strokes_changed() {
+  std::vector<DisplayCurve> curves;
+  const auto selected = strokes_panel_->selected();
+  const auto& strokes = session_->document().strokes;
+  for (std::size_t i = 0; i < strokes.size(); ++i) {
+    const DrawnStroke& s = strokes[i];
+    for (const auto& piece : evaluate_curve(s.curve, s.projection, s.width, 8)) {
+      DisplayCurve c;
+      for (const CurvePoint& p : piece) {
+        c.points.push_back(p.position);
+        c.widths.push_back(p.width);
+      }
+      c.color = {s.color.r, s.color.g, s.color.b};
+      c.selected = selected == i;
+      curves.push_back(std::move(c));
+    }
+  }
+  const Camera cam = view_->camera();
+  actors_->set_strokes(curves, style_, normalize(cam.focal_point - cam.position));
+  view_->render();
+}
+
+void MainWindow::on_picked(double x, double y, ToolMode mode) {
+  const Camera cam = view_->camera();
+  const auto stroke = session_->stroke_at(cam, x, y, 8.0);
+  if (mode == ToolMode::erase) {
+    if (stroke) session_->undo_stack()->push(new DeleteStrokeCommand(*session_, *stroke));
+    return;
+  }
+  strokes_panel_->select(stroke);
+  plane_panel_->set_picked(session_->scene().intersect(cam.ray(x, y)));
+  on_strokes_changed();
+}
+
+void MainWindow::on_hovered(double x, double y) {
+  const auto hit = session_->scene().intersect(view_->camera().ray(x, y));
+  if (!hit) {
+    cursor_label_->clear();
+    return;
+  }
+  cursor_label_->setText(tr("surface %1 (%2, %3, %4)")
+                             .arg(hit->surface)
+                             .arg(hit->point.x, 0, 'g', 5)
+                             .arg(hit->point.y, 0, 'g', 5)
+                             .arg(hit->point.z, 0, 'g', 5));
+}
+
+void MainWindow::update_title() {
+  const QString name =
+      session_->path().isEmpty() ? tr("untitled") : QFileInfo(session_->path()).fileName();
+  setWindowTitle(tr("%1%2 — sketch3d").arg(name, session_->modified() ? "*" : ""));
+}
+
+}  // namespace sketch::gui

@@ -1,0 +1,77 @@
+// The sketch3d main window: the 3D view, the tool modes, menus, panels and status bar, wired to
+// the session that holds the document.
+#pragma once
+
+#include <QMainWindow>
+
+#include <memory>
+
+#include "scene_actors.h"
+#include "sketch_view.h"
+
+class QActionGroup;
+class QComboBox;
+class QLabel;
+
+namespace sketch::gui {
+
+class Session;
+class ScanJobs;
+class DocumentFiles;
+class StrokeTool;
+class StrokesPanel;
+class PlanePanel;
+class PlaneGizmo;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  MainWindow();
+  ~MainWindow() override;
+
+  Session& session() { return *session_; }
+  SketchView& view() { return *view_; }
+  DocumentFiles& files() { return *files_; }
+  ScanJobs& jobs() { return *jobs_; }
+  StrokeTool& stroke_tool() { return *stroke_tool_; }
+  StrokesPanel& strokes_panel() { return *strokes_panel_; }
+  PlanePanel& plane_panel() { return *plane_panel_; }
+
+  void set_mode(ToolMode mode);
+  void set_stroke_style(StrokeStyle style);
+  /// Writes the view as a PNG; false on failure.
+  bool save_screenshot(const QString& path);
+
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
+ private:
+  void build_menus();
+  void build_toolbar();
+  void build_status_bar();
+  void on_meshes_changed();
+  void on_planes_changed();
+  void on_strokes_changed();
+  void on_picked(double x, double y, ToolMode mode);
+  void on_hovered(double x, double y);
+  void update_title();
+
+  std::unique_ptr<Session> session_;
+  SketchView* view_;
+  std::unique_ptr<SceneActors> actors_;
+  ScanJobs* jobs_;
+  DocumentFiles* files_;
+  std::unique_ptr<StrokeTool> stroke_tool_;
+  StrokesPanel* strokes_panel_;
+  PlanePanel* plane_panel_;
+  std::unique_ptr<PlaneGizmo> gizmo_;
+  StrokeStyle style_ = StrokeStyle::tube;
+  QActionGroup* modes_ = nullptr;
+  QComboBox* placement_ = nullptr;
+  QLabel* triangles_label_;
+  QLabel* stroke_label_;
+  QLabel* cursor_label_;
+  bool first_frame_ = true;
+};
+
+}  // namespace sketch::gui

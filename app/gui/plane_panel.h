@@ -1,0 +1,59 @@
+// The drawing-planes panel: several planes, one active; numeric point and normal; presets
+// (front, side, top, facing the view); through the picked point; along the surface normal at
+// the picked point; fit to the selected stroke; add and remove. Each change is undoable.
+#pragma once
+
+#include <QDockWidget>
+
+#include <array>
+#include <functional>
+#include <optional>
+
+#include "sketch/camera.h"
+#include "sketch/plane.h"
+#include "sketch/surface_hit.h"
+
+class QComboBox;
+class QDoubleSpinBox;
+
+namespace sketch::gui {
+
+class Session;
+
+class PlanePanel : public QDockWidget {
+  Q_OBJECT
+ public:
+  /// `view_camera` gives the current view; `selected_stroke` the strokes panel's selection.
+  PlanePanel(Session& session, std::function<Camera()> view_camera,
+             std::function<std::optional<std::size_t>()> selected_stroke, QWidget* parent);
+
+  /// The last point picked on a surface (Select mode click).
+  void set_picked(const std::optional<SurfaceHit>& hit) { picked_ = hit; }
+  void refresh();
+
+  // The operations behind the buttons, usable from shortcuts and tests.
+  void preset(const Vec3d& normal, const QString& name);
+  void facing_view();
+  void through_picked_point();
+  void along_picked_normal();
+  void fit_to_selected_stroke();
+  void add_plane();
+  void remove_plane();
+
+ signals:
+  void message(const QString& text);
+
+ private:
+  void set_active(const DrawingPlane& plane, const QString& what);
+  void apply_numbers();
+
+  Session& session_;
+  std::function<Camera()> view_camera_;
+  std::function<std::optional<std::size_t>()> selected_stroke_;
+  std::optional<SurfaceHit> picked_;
+  QComboBox* planes_;
+  std::array<QDoubleSpinBox*, 6> numbers_{};
+  bool refreshing_ = false;
+};
+
+}  // namespace sketch::gui

@@ -1,0 +1,86 @@
+#include "scan_jobs.h"
+
+#include <QCoreApplication>
+#include <QFileInfo>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QStatusBar>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace sketch::gui {
+
+ScanJobs::ScanJobs(QStatusBar* status_bar)
+    : QObject(status_bar),
+      bar_(new QProgressBar),
+      cancel_button_(new QPushButton(tr("Cancel"))),
+      status_bar_(status_bar) {
+  bar_->setMaximumWidth(180);
+  bar_->setRange(0, 0);  // busy: readers report no progress of their own
+  bar_->setVisible(false);
+  cancel_button_->setVisible(false);
+  status_bar->addPermanentWidget(bar_);
+  status_bar->addPermanentWidget(cancel_button_);
+  connect(cancel_button_, &QPushButton::clicked, this, [this] {
+    if (cancel_) *cancel_ = true;
+    status_bar_->showMessage(tr("Cancelling…"));
+  });
+}
+
+ScanJobs::~ScanJobs() {
+  wait();
+}
+
+void ScanJobs::load(const QStringList& paths, std::function<void(ScanJobResult)> done) {
+  queue_.push_back({paths, std::move(done)});
+  if (!watcher_) start_next();
+}
+
+void ScanJobs::start_next() {
+  if (queue_.empty()) {
+    bar_->setVisible(false);
+    cancel_button_->setVisible(false);
+    return;
+  }
+  Pending job = std::move(queue_.front());
+  queue_.erase(queue_.begin());
+  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  auto cancel = cancel_;
+  bar_->setVisible(true);
+  cancel_button_->setVisible(true);
+  status_bar_->showMessage(tr("Loading %1…").arg(QFileInfo(job.paths.value(0)).fileName()));
+  watcher_ = new QFutureWatcher<ScanJobResult>(this);
+  connect(watcher_, &QFutureWatcher<ScanJobResult>::finished, this,
+          [this, done = std::move(job.done)] {
+            ScanJobResult result = watcher_->result();
+            watcher_->deleteLater();
+            watcher_ = nullptr;
+            done(std::move(result));
+            start_next();
+          });
+  watcher_->setFuture(QtConcurrent::run([paths = job.paths, cancel] {
+    ScanJobResult r;
+    for (const QString& p : paths) {
+      try {
+        r.scans.push_back(load_scan(p.toStdString(), cancel.get()));
+        if (*cancel) throw std::runtime_error("cancelled");
+      } catch (const std::exception& e) {
+        if (*cancel) {
+          r.cancelled = true;
+        } else {
+          r.error = QString::fromStdString(e.what());
+        }
+        break;
+      }
+    }
+    return r;
+  }));
+}
+
+void ScanJobs::wait() {
+  while (watcher_ || !queue_.empty()) {
+    if (watcher_) watcher_->waitForFinished();
+    QCoreApplication::processEvents();
+  }
+}
+
+}  // namespace sketch::gui

@@ -1,0 +1,124 @@
+#include "session.h"
+
+#include <cmath>
+#include <limits>
+
+namespace sketch::gui {
+
+Session::Session(QObject* parent) : QObject(parent) {}
+
+BBox Session::bounds() const {
+  BBox b;
+  for (std::size_t i = 0; i < scans_.size(); ++i) {
+    const BBox local = scans_[i].mesh->bounds();
+    const AffineTransform& t = document_.meshes[i].transform;
+    for (int c = 0; c < 8; ++c) {
+      const Vec3d corner{(c & 1) ? local.upper.x : local.lower.x,
+                         (c & 2) ? local.upper.y : local.lower.y,
+                         (c & 4) ? local.upper.z : local.lower.z};
+      b.grow(Vec3f(t.apply_point(corner)));
+    }
+  }
+  for (const DocumentPlane& p : document_.planes)
+    if (p.plane.bounded() || b.empty()) b.grow(Vec3f(p.plane.point));
+  return b;
+}
+
+void Session::rebuild_scene() {
+  Scene scene;
+  for (std::size_t i = 0; i < scans_.size(); ++i)
+    scene.add_mesh(scans_[i].mesh, scans_[i].bvh, document_.meshes[i].transform);
+  for (const DocumentPlane& p : document_.planes)
+    scene.add_plane(p.plane);
+  scene_ = std::move(scene);
+}
+
+void Session::reset(Document document, std::vector<LoadedScan> scans, const QString& path) {
+  document_ = std::move(document);
+  scans_ = std::move(scans);
+  path_ = path;
+  active_plane = 0;
+  undo_.clear();
+  rebuild_scene();
+  emit meshes_changed();
+  emit planes_changed();
+  emit strokes_changed();
+}
+
+void Session::save(const QString& path) {
+  save_document(document_, path.toStdString());
+  path_ = path;
+  undo_.setClean();
+}
+
+int Session::active_plane_surface() const {
+  if (active_plane < 0 || active_plane >= static_cast<int>(document_.planes.size())) return -1;
+  return static_cast<int>(document_.meshes.size()) + active_plane;
+}
+
+std::optional<std::size_t> Session::stroke_at(const Camera& view, double x, double y,
+                                              double radius_px) const {
+  std::optional<std::size_t> best;
+  double best_d = radius_px;
+  for (std::size_t i = 0; i < document_.strokes.size(); ++i) {
+    const DrawnStroke& s = document_.strokes[i];
+    for (const auto& piece : evaluate_curve(s.curve, s.projection, s.width, 4)) {
+      for (std::size_t k = 0; k + 1 < piece.size(); ++k) {
+        // Distance from (x, y) to the projected segment.
+        const Vec3d a = view.to_display(piece[k].position);
+        const Vec3d b = view.to_display(piece[k + 1].position);
+        if (a.z <= 0 || b.z <= 0) continue;  // behind the eye
+        const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+        double u = len2 > 0 ? ((x - a.x) * dx + (y - a.y) * dy) / len2 : 0;
+        u = std::clamp(u, 0.0, 1.0);
+        const double d = std::hypot(a.x + u * dx - x, a.y + u * dy - y);
+        if (d < best_d) {
+          best_d = d;
+          best = i;
+        }
+      }
+    }
+  }
+  return best;
+}
+
+void Session::insert_stroke(std::size_t index, DrawnStroke stroke) {
+  document_.strokes.insert(document_.strokes.begin() + static_cast<long>(index), std::move(stroke));
+  emit strokes_changed();
+}
+
+DrawnStroke Session::remove_stroke(std::size_t index) {
+  DrawnStroke s = std::move(document_.strokes[index]);
+  document_.strokes.erase(document_.strokes.begin() + static_cast<long>(index));
+  emit strokes_changed();
+  return s;
+}
+
+void Session::replace_stroke(std::size_t index, DrawnStroke stroke) {
+  document_.strokes[index] = std::move(stroke);
+  emit strokes_changed();
+}
+
+void Session::set_planes(std::vector<DocumentPlane> planes) {
+  document_.planes = std::move(planes);
+  active_plane =
+      std::clamp(active_plane, 0, std::max(0, static_cast<int>(document_.planes.size()) - 1));
+  rebuild_scene();
+  emit planes_changed();
+}
+
+void Session::add_scan(LoadedScan scan, DocumentMesh mesh) {
+  scans_.push_back(std::move(scan));
+  document_.meshes.push_back(std::move(mesh));
+  rebuild_scene();
+  emit meshes_changed();
+}
+
+void Session::remove_last_scan() {
+  scans_.pop_back();
+  document_.meshes.pop_back();
+  rebuild_scene();
+  emit meshes_changed();
+}
+
+}  // namespace sketch::gui

@@ -1,0 +1,75 @@
+// The open document and everything derived from it that the app needs: the loaded scans with
+// their BVHs, the scene of drawing surfaces, the active plane and the settings for new strokes.
+// Every change to the document goes through the undo stack (see document_commands.h).
+#pragma once
+
+#include <QObject>
+#include <QString>
+#include <QUndoStack>
+
+#include <optional>
+#include <vector>
+
+#include "scan_loading.h"
+#include "sketch/document.h"
+#include "sketch/scene.h"
+#include "sketch/stroke.h"
+
+namespace sketch::gui {
+
+class Session : public QObject {
+  Q_OBJECT
+ public:
+  explicit Session(QObject* parent = nullptr);
+
+  const Document& document() const { return document_; }
+  const Scene& scene() const { return scene_; }
+  const std::vector<LoadedScan>& scans() const { return scans_; }
+  QUndoStack* undo_stack() { return &undo_; }
+
+  /// Where Ctrl+S saves; empty for a document never saved.
+  const QString& path() const { return path_; }
+  bool modified() const { return !undo_.isClean(); }
+  BBox bounds() const;
+
+  /// Replaces everything (New, Open): clears the undo history.
+  void reset(Document document, std::vector<LoadedScan> scans, const QString& path);
+  /// Writes the document to `path` atomically and makes it the document's path.
+  void save(const QString& path);
+
+  // Settings for new strokes (not part of the undo history).
+  StrokeSettings settings;
+  Color color;
+  int active_plane = 0;  ///< index into document().planes
+
+  /// Scene surface index of the active plane, or -1.
+  int active_plane_surface() const;
+  /// Index of the stroke whose curve passes nearest display point (x, y) within `radius_px`
+  /// in the current view, or nullopt.
+  std::optional<std::size_t> stroke_at(const Camera& view, double x, double y,
+                                       double radius_px) const;
+
+  // Direct mutators used by the undo commands only; they emit changed().
+  void insert_stroke(std::size_t index, DrawnStroke stroke);
+  DrawnStroke remove_stroke(std::size_t index);
+  void replace_stroke(std::size_t index, DrawnStroke stroke);
+  void set_planes(std::vector<DocumentPlane> planes);
+  void add_scan(LoadedScan scan, DocumentMesh mesh);
+  void remove_last_scan();
+
+ signals:
+  void strokes_changed();
+  void planes_changed();
+  void meshes_changed();
+
+ private:
+  void rebuild_scene();
+
+  Document document_;
+  std::vector<LoadedScan> scans_;
+  Scene scene_;
+  QString path_;
+  QUndoStack undo_;
+};
+
+}  // namespace sketch::gui

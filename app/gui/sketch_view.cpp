@@ -1,0 +1,211 @@
+#include "sketch_view.h"
+
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkRenderer.h>
+#include <QMouseEvent>
+#include <QTabletEvent>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace sketch::gui {
+
+SketchView::SketchView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
+  setRenderWindow(window_.Get());
+  window_->AddRenderer(renderer_);
+  renderer_->SetBackground(0.16, 0.17, 0.19);
+  renderer_->SetBackground2(0.32, 0.34, 0.38);
+  renderer_->GradientBackgroundOn();
+  controller_ = std::make_unique<CameraController>(renderer_);
+  setAttribute(Qt::WA_TabletTracking);
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+}
+
+SketchView::~SketchView() = default;
+
+void SketchView::render() {
+  window_->Render();
+}
+
+Camera SketchView::camera() const {
+  const double dpr = devicePixelRatioF();
+  return controller_->to_sketch(width() * dpr, height() * dpr);
+}
+
+PenSample SketchView::to_display(double qt_x, double qt_y) const {
+  const double dpr = devicePixelRatioF();
+  PenSample s;
+  s.x = qt_x * dpr;
+  s.y = (height() - qt_y) * dpr;
+  return s;
+}
+
+void SketchView::set_mode(ToolMode mode) {
+  if (stroke_active_) end_stroke();
+  mode_ = mode;
+  setCursor(mode == ToolMode::draw ? Qt::CrossCursor : Qt::ArrowCursor);
+}
+
+double SketchView::sample_time(QInputEvent*) {
+  return stroke_clock_.isValid() ? stroke_clock_.nsecsElapsed() * 1e-9 : 0.0;
+}
+
+void SketchView::begin_stroke(PenSample s) {
+  stroke_clock_.start();
+  s.time = 0;
+  stroke_active_ = true;
+  emit stroke_started(s, camera());
+}
+
+void SketchView::add_sample(PenSample s) {
+  if (stroke_active_) emit stroke_sample(s);
+}
+
+void SketchView::end_stroke() {
+  if (!stroke_active_) return;
+  stroke_active_ = false;
+  emit stroke_finished();
+}
+
+bool SketchView::event(QEvent* event) {
+  switch (event->type()) {
+    case QEvent::TabletPress:
+    case QEvent::TabletMove:
+    case QEvent::TabletRelease:
+      return handle_tablet(static_cast<QTabletEvent*>(event));
+    case QEvent::MouseButtonPress:
+    case QEvent::MouseButtonRelease:
+    case QEvent::MouseMove:
+    case QEvent::MouseButtonDblClick:
+    case QEvent::Wheel:
+      if (handle_mouse(event)) return true;
+      break;  // Plane mode, left button: VTK's widgets take it
+    default:
+      break;
+  }
+  return QVTKOpenGLNativeWidget::event(event);
+}
+
+bool SketchView::handle_mouse(QEvent* event) {
+  if (event->type() == QEvent::Wheel) {
+    const auto* w = static_cast<QWheelEvent*>(event);
+    controller_->zoom(std::pow(1.1, w->angleDelta().y() / 120.0));
+    render();
+    emit camera_moved();
+    return true;
+  }
+  auto* m = static_cast<QMouseEvent*>(event);
+  // Mouse events Qt makes from a pen we already handled as tablet events.
+  if (m->source() != Qt::MouseEventNotSynthesized && tablet_down_) return true;
+  const QPointF pos = m->localPos();
+  if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseButtonDblClick) {
+    last_pos_ = pos;
+    if (m->button() == Qt::RightButton) {
+      drag_ = Drag::rotate;
+    } else if (m->button() == Qt::MiddleButton) {
+      drag_ = Drag::pan;
+    } else if (m->button() == Qt::LeftButton) {
+      switch (mode_) {
+        case ToolMode::draw: {
+          drag_ = Drag::draw;
+          PenSample s = to_display(pos.x(), pos.y());
+          s.pressure = 1.0;  // the mouse draws with constant pressure
+          begin_stroke(s);
+          break;
+        }
+        case ToolMode::plane:
+          drag_ = Drag::pass_to_vtk;
+          return false;
+        case ToolMode::select:
+        case ToolMode::erase: {
+          drag_ = mode_ == ToolMode::erase ? Drag::erase : Drag::none;
+          const PenSample s = to_display(pos.x(), pos.y());
+          emit picked(s.x, s.y, mode_);
+          break;
+        }
+      }
+    }
+    return true;
+  }
+  if (event->type() == QEvent::MouseMove) {
+    const double dpr = devicePixelRatioF();
+    const QPointF d = (pos - last_pos_) * dpr;
+    last_pos_ = pos;
+    const PenSample s = to_display(pos.x(), pos.y());
+    switch (drag_) {
+      case Drag::rotate:
+        controller_->rotate(d.x(), -d.y());
+        render();
+        emit camera_moved();
+        break;
+      case Drag::pan:
+        controller_->pan(d.x(), -d.y(), height() * dpr);
+        render();
+        emit camera_moved();
+        break;
+      case Drag::draw: {
+        PenSample p = s;
+        p.pressure = 1.0;
+        p.time = sample_time(m);
+        add_sample(p);
+        break;
+      }
+      case Drag::erase:
+        emit picked(s.x, s.y, ToolMode::erase);
+        break;
+      case Drag::pass_to_vtk:
+        return false;
+      case Drag::none:
+        break;
+    }
+    emit hovered(s.x, s.y);
+    return true;
+  }
+  // Release.
+  const bool to_vtk = drag_ == Drag::pass_to_vtk;
+  if (drag_ == Drag::draw) end_stroke();
+  drag_ = Drag::none;
+  return !to_vtk;
+}
+
+bool SketchView::handle_tablet(QTabletEvent* t) {
+  t->accept();
+  const QPointF pos = t->posF();
+  PenSample s = to_display(pos.x(), pos.y());
+  s.pressure = std::pow(std::clamp(t->pressure(), 0.0, 1.0), pressure_gamma_);
+  s.tilt_x = t->xTilt();
+  s.tilt_y = -t->yTilt();  // Qt's y tilt points down the screen; ours up, like display y
+  const bool eraser = t->pointerType() == QTabletEvent::Eraser;
+  switch (t->type()) {
+    case QEvent::TabletPress:
+      tablet_down_ = true;
+      if (eraser || mode_ == ToolMode::erase) {
+        drag_ = Drag::erase;
+        emit picked(s.x, s.y, ToolMode::erase);
+      } else if (mode_ == ToolMode::draw) {
+        drag_ = Drag::draw;
+        begin_stroke(s);
+      } else if (mode_ == ToolMode::select) {
+        emit picked(s.x, s.y, ToolMode::select);
+      }
+      break;
+    case QEvent::TabletMove:
+      if (drag_ == Drag::draw) {
+        s.time = sample_time(t);
+        add_sample(s);
+      } else if (drag_ == Drag::erase) {
+        emit picked(s.x, s.y, ToolMode::erase);
+      }
+      emit hovered(s.x, s.y);
+      break;
+    default:  // release: its pressure is 0, so it ends the stroke without adding a sample
+      if (drag_ == Drag::draw) end_stroke();
+      drag_ = Drag::none;
+      tablet_down_ = false;
+      break;
+  }
+  return true;
+}
+
+}  // namespace sketch::gui

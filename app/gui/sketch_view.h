@@ -1,0 +1,85 @@
+// The 3D view: a VTK render window in a Qt widget, with sketch3d's own input handling.
+//
+// VTK's Qt adapter ignores tablet events and would map the mouse buttons to its own camera
+// style, so every input event is handled here first: in Draw mode left-drag (or the pen) draws,
+// right-drag rotates, middle-drag pans and the wheel zooms in every mode. Only in Plane mode do
+// left-button events reach VTK, where the plane gizmo takes them.
+#pragma once
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
+#include <QElapsedTimer>
+
+#include <memory>
+
+#include "camera_controller.h"
+#include "sketch/camera.h"
+#include "sketch/pen_sample.h"
+
+class vtkRenderer;
+class vtkGenericOpenGLRenderWindow;
+class QTabletEvent;
+class QInputEvent;
+
+namespace sketch::gui {
+
+enum class ToolMode { draw, plane, select, erase };
+
+class SketchView : public QVTKOpenGLNativeWidget {
+  Q_OBJECT
+ public:
+  explicit SketchView(QWidget* parent = nullptr);
+  ~SketchView() override;
+
+  vtkRenderer* renderer() const { return renderer_; }
+  CameraController& camera_controller() { return *controller_; }
+  /// The view's camera in the camera contract, viewport in device pixels.
+  Camera camera() const;
+  /// Qt logical widget coordinates -> display coordinates of the camera contract.
+  PenSample to_display(double qt_x, double qt_y) const;
+
+  ToolMode mode() const { return mode_; }
+  void set_mode(ToolMode mode);
+  /// Exponent applied to pen pressure (1 = linear, < 1 softer, > 1 firmer).
+  void set_pressure_gamma(double gamma) { pressure_gamma_ = gamma; }
+  double pressure_gamma() const { return pressure_gamma_; }
+  bool drawing() const { return stroke_active_; }
+
+  void render();
+
+ signals:
+  void stroke_started(const sketch::PenSample& sample, const sketch::Camera& camera);
+  void stroke_sample(const sketch::PenSample& sample);
+  void stroke_finished();
+  /// A click (or eraser dab) at display coordinates in Select or Erase mode.
+  void picked(double x, double y, sketch::gui::ToolMode mode);
+  void hovered(double x, double y);
+  void camera_moved();
+
+ protected:
+  bool event(QEvent* event) override;
+
+ private:
+  bool handle_mouse(QEvent* event);
+  bool handle_tablet(QTabletEvent* event);
+  void begin_stroke(PenSample s);
+  void add_sample(PenSample s);
+  void end_stroke();
+  double sample_time(QInputEvent* event);
+
+  vtkNew<vtkGenericOpenGLRenderWindow> window_;
+  vtkNew<vtkRenderer> renderer_;
+  std::unique_ptr<CameraController> controller_;
+  ToolMode mode_ = ToolMode::draw;
+  double pressure_gamma_ = 1.0;
+
+  enum class Drag { none, rotate, pan, draw, erase, pass_to_vtk };
+  Drag drag_ = Drag::none;
+  QPointF last_pos_;
+  bool stroke_active_ = false;
+  bool tablet_down_ = false;
+  QElapsedTimer stroke_clock_;
+};
+
+}  // namespace sketch::gui

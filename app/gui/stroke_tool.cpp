@@ -1,0 +1,115 @@
+#include "stroke_tool.h"
+
+#include <QElapsedTimer>
+
+#include <algorithm>
+
+#include "document_commands.h"
+#include "scene_actors.h"
+#include "session.h"
+#include "sketch/curve.h"
+#include "sketch/drawn_stroke.h"
+#include "sketch_view.h"
+
+namespace sketch::gui {
+namespace {
+
+StrokeSettings settings_for(const Session& session) {
+  StrokeSettings s = session.settings;
+  // Planes: draw on the active one only.
+  if (s.placement == Placement::plane || s.placement == Placement::meshes_then_plane) {
+    const int plane = session.active_plane_surface();
+    if (plane >= 0) {
+      s.surfaces.clear();
+      for (int i = 0; i < static_cast<int>(session.document().meshes.size()); ++i)
+        s.surfaces.push_back(i);
+      s.surfaces.push_back(plane);
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+StrokeTool::StrokeTool(Session& session, SceneActors& actors, SketchView& view)
+    : session_(session), actors_(actors), view_(view) {}
+
+StrokeTool::~StrokeTool() = default;
+
+void StrokeTool::begin(const PenSample& sample, const Camera& camera) {
+  camera_ = camera;
+  samples_.clear();
+  latency_ms_.clear();
+  render_ms_.clear();
+  projector_ = std::make_unique<StrokeProjector>(session_.scene(), camera_, settings_for(session_));
+  add(sample);
+}
+
+void StrokeTool::add(const PenSample& sample) {
+  if (!projector_) return;
+  QElapsedTimer timer;
+  timer.start();
+  samples_.push_back(sample);
+  projector_->add(sample);
+  update_preview();
+  latency_ms_.push_back(timer.nsecsElapsed() * 1e-6);
+  timer.restart();
+  view_.render();
+  render_ms_.push_back(timer.nsecsElapsed() * 1e-6);
+}
+
+void StrokeTool::update_preview() {
+  // The live curve: what has been placed so far, fitted, as a thin line over the surface. The
+  // finished stroke is drawn with its width instead.
+  const ProjectedStroke& projected = projector_->result();
+  std::vector<Vec3d> line;
+  if (projected.hit_count() >= 2) {
+    const Stroke stroke{samples_, camera_, settings_for(session_)};
+    const auto pieces = evaluate_curve(fit_stroke(stroke, projected), projected, 1.0, 4);
+    if (!pieces.empty()) {
+      // Lift the line a little towards the eye so the surface does not hide it.
+      for (const CurvePoint& p : pieces.back())
+        line.push_back(p.position + (camera_.position - p.position) * 2e-3);
+    }
+  }
+  actors_.set_preview(line);
+}
+
+void StrokeTool::finish() {
+  if (!projector_) return;
+  projector_.reset();
+  actors_.set_preview({});
+  QElapsedTimer timer;
+  timer.start();
+  Stroke stroke{samples_, camera_, settings_for(session_)};
+  DrawnStroke drawn = draw_stroke(session_.scene(), std::move(stroke));
+  last_stroke_ms_ = timer.nsecsElapsed() * 1e-6;
+  if (drawn.projection.hit_count() == 0) {
+    view_.render();
+    emit stroke_missed();
+    return;
+  }
+  drawn.color = session_.color;
+  session_.undo_stack()->push(new AddStrokeCommand(session_, std::move(drawn)));
+  emit stroke_added(session_.document().strokes.size() - 1);
+}
+
+LatencyStats StrokeTool::last_latency() const {
+  return stats_of(latency_ms_);
+}
+LatencyStats StrokeTool::last_render_time() const {
+  return stats_of(render_ms_);
+}
+
+LatencyStats stats_of(std::vector<double> v) {
+  LatencyStats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  s.samples = v.size();
+  s.p50_ms = v[v.size() / 2];
+  s.p95_ms = v[std::min(v.size() - 1, v.size() * 95 / 100)];
+  s.max_ms = v.back();
+  return s;
+}
+
+}  // namespace sketch::gui

@@ -1,0 +1,66 @@
+// Drawing: pen samples from the view are projected into the scene as they arrive, the curve is
+// refitted and shown live, and the finished stroke enters the document as one undoable step.
+// Also measures the latency from a sample to the updated curve.
+#pragma once
+
+#include <QObject>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sketch/camera.h"
+#include "sketch/pen_sample.h"
+#include "sketch/projection.h"
+
+namespace sketch::gui {
+
+class Session;
+class SceneActors;
+class SketchView;
+
+struct LatencyStats {
+  std::size_t samples = 0;
+  double p50_ms = 0, p95_ms = 0, max_ms = 0;
+};
+
+/// Median, 95th percentile and maximum of a list of milliseconds.
+LatencyStats stats_of(std::vector<double> ms);
+
+class StrokeTool : public QObject {
+  Q_OBJECT
+ public:
+  StrokeTool(Session& session, SceneActors& actors, SketchView& view);
+  ~StrokeTool() override;
+
+  void begin(const PenSample& sample, const Camera& camera);
+  void add(const PenSample& sample);
+  void finish();
+
+  /// Latency from a sample to the updated curve (projection + fit + VTK pipeline update) over
+  /// the samples of the last stroke.
+  LatencyStats last_latency() const;
+  /// Time to render the view after each sample of the last stroke (measured separately).
+  LatencyStats last_render_time() const;
+  /// Milliseconds to project and fit the last finished stroke.
+  double last_stroke_ms() const { return last_stroke_ms_; }
+
+ signals:
+  void stroke_added(std::size_t index);
+  void stroke_missed();  ///< finished without a single point on any surface
+
+ private:
+  void update_preview();
+
+  Session& session_;
+  SceneActors& actors_;
+  SketchView& view_;
+  std::unique_ptr<StrokeProjector> projector_;
+  Camera camera_;
+  std::vector<PenSample> samples_;
+  std::vector<double> latency_ms_;
+  std::vector<double> render_ms_;
+  double last_stroke_ms_ = 0;
+};
+
+}  // namespace sketch::gui

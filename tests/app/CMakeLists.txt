@@ -1,0 +1,13 @@
+# The real app under a (virtual) X server: real widgets, real mouse and tablet events.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+add_executable(sketch_app_tests app_test.cpp image_compare.cpp)
+set_target_properties(sketch_app_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(sketch_app_tests PRIVATE sketch_gui Qt5::Test)
+target_compile_definitions(sketch_app_tests PRIVATE
+  SKETCH_APP="$<TARGET_FILE:sketch3d>"
+  SKETCH_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
+  SKETCH_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
+add_dependencies(sketch_app_tests sketch3d)
+add_test(NAME app COMMAND sketch_app_tests)
+set_tests_properties(app PROPERTIES LABELS app TIMEOUT 600
+  ENVIRONMENT "SKETCH3D_NO_DIALOGS=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/data")

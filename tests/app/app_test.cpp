@@ -1,0 +1,290 @@
+// The sketch3d window driven by real Qt events (mouse and tablet) under a virtual X server.
+#include <QVTKOpenGLNativeWidget.h>
+#include <QApplication>
+#include <QDir>
+#include <QMouseEvent>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTabletEvent>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <fstream>
+
+#include "document_files.h"
+#include "image_compare.h"
+#include "main_window.h"
+#include "replay.h"
+#include "session.h"
+#include "sketch/document.h"
+#include "sketch/mesh_bvh.h"
+#include "sketch/off_file.h"
+#include "strokes_panel.h"
+
+using namespace sketch;
+using namespace sketch::gui;
+
+namespace {
+
+/// A closed UV sphere of radius 1 at the origin, written as OFF.
+QString write_sphere(const QString& dir) {
+  const int rings = 48, segments = 96;
+  std::ofstream out((dir + "/sphere.off").toStdString());
+  out << "OFF\n" << 2 + (rings - 1) * segments << " " << 2 * segments * (rings - 1) << " 0\n";
+  out << "0 0 1\n";
+  for (int r = 1; r < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      const double th = M_PI * r / rings, ph = 2 * M_PI * s / segments;
+      out << std::sin(th) * std::cos(ph) << " " << std::sin(th) * std::sin(ph) << " "
+          << std::cos(th) << "\n";
+    }
+  out << "0 0 -1\n";
+  auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + s % segments; };
+  const int south = 1 + (rings - 1) * segments;
+  for (int s = 0; s < segments; ++s)
+    out << "3 0 " << ring(1, s) << " " << ring(1, s + 1) << "\n";
+  for (int r = 1; r + 1 < rings; ++r)
+    for (int s = 0; s < segments; ++s) {
+      out << "3 " << ring(r, s) << " " << ring(r + 1, s) << " " << ring(r + 1, s + 1) << "\n";
+      out << "3 " << ring(r, s) << " " << ring(r + 1, s + 1) << " " << ring(r, s + 1) << "\n";
+    }
+  for (int s = 0; s < segments; ++s)
+    out << "3 " << ring(rings - 1, s) << " " << south << " " << ring(rings - 1, s + 1) << "\n";
+  return dir + "/sphere.off";
+}
+
+Camera front_camera() {
+  Camera c;
+  c.position = {0, 0, 6};
+  c.focal_point = {0, 0, 0};
+  c.view_up = {0, 1, 0};
+  c.view_angle = 30;
+  return c;
+}
+
+/// The view's widget position (logical pixels) of a point at fraction (fx, fy) of its size.
+QPointF at(SketchView& v, double fx, double fy) {
+  return {fx * v.width(), fy * v.height()};
+}
+
+void send_mouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button) {
+  const Qt::MouseButtons buttons = type == QEvent::MouseButtonRelease ? Qt::NoButton : button;
+  QMouseEvent e(type, pos, w->mapToGlobal(pos.toPoint()), button, buttons, Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+void send_tablet(QWidget* w, QEvent::Type type, QPointF pos, double pressure, int tilt_x) {
+  QTabletEvent e(type, pos, w->mapToGlobal(pos.toPoint()), QTabletEvent::Stylus, QTabletEvent::Pen,
+                 pressure, tilt_x, 0, 0, 0, 0, Qt::NoModifier, 1,
+                 type == QEvent::TabletMove ? Qt::NoButton : Qt::LeftButton,
+                 type == QEvent::TabletRelease ? Qt::NoButton : Qt::LeftButton);
+  QApplication::sendEvent(w, &e);
+}
+
+std::string json_of(const Session& s) {
+  return document_to_json(s.document(), "/");
+}
+
+}  // namespace
+
+class AppTest : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  QString sphere_;
+  std::unique_ptr<TriangleMesh> mesh_;
+
+  std::unique_ptr<MainWindow> open_sphere(const QString& doc_path = {}) {
+    auto w = std::make_unique<MainWindow>();
+    w->resize(900, 640);
+    w->show();
+    QSignalSpy opened(&w->files(), &DocumentFiles::opened);
+    w->files().new_document({sphere_}, doc_path, false);
+    if (!opened.wait(60000)) qFatal("the mesh did not load");
+    QTest::qWait(50);
+    w->view().camera_controller().apply(front_camera());
+    w->view().render();
+    return w;
+  }
+
+  /// Every placed point is the closest hit of its sample's camera ray, found by testing every
+  /// triangle (no BVH, no scene), and lies on the unit sphere.
+  void check_points_on_mesh(const DrawnStroke& s) {
+    int placed = 0;
+    for (std::size_t i = 0; i < s.stroke.samples.size(); ++i) {
+      const auto& hit = s.projection.points[i];
+      if (!hit) continue;
+      ++placed;
+      const PenSample& p = s.stroke.samples[i];
+      const auto truth = closest_hit_brute_force(*mesh_, s.stroke.camera.ray(p.x, p.y).to_float());
+      QVERIFY(truth.has_value());
+      QCOMPARE(static_cast<std::uint32_t>(hit->triangle), truth->triangle);
+      const Vec3d expected = s.stroke.camera.ray(p.x, p.y).at(truth->t);
+      QVERIFY(length(hit->point - expected) < 1e-5);
+      QVERIFY(std::abs(length(hit->point) - 1.0) < 2e-3);
+    }
+    QVERIFY(placed > 10);
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    sphere_ = write_sphere(dir_.path());
+    mesh_ = std::make_unique<TriangleMesh>(read_off_file(sphere_.toStdString()));
+  }
+
+  void mouseDragDrawsAStrokeOnTheMesh() {
+    auto w = open_sphere();
+    SketchView& v = w->view();
+    send_mouse(&v, QEvent::MouseButtonPress, at(v, 0.35, 0.5), Qt::LeftButton);
+    for (int i = 1; i <= 40; ++i)
+      send_mouse(&v, QEvent::MouseMove, at(v, 0.35 + 0.3 * i / 40, 0.5 + 0.1 * std::sin(i / 6.0)),
+                 Qt::LeftButton);
+    send_mouse(&v, QEvent::MouseButtonRelease, at(v, 0.65, 0.5), Qt::LeftButton);
+    const auto& strokes = w->session().document().strokes;
+    QCOMPARE(strokes.size(), std::size_t{1});
+    QCOMPARE(strokes[0].stroke.samples.size(), std::size_t{41});
+    for (const PenSample& p : strokes[0].stroke.samples)
+      QCOMPARE(p.pressure, 1.0);
+    check_points_on_mesh(strokes[0]);
+    QVERIFY(strokes[0].length() > 0.5);
+    // Right-drag rotates: the camera moves, the document does not.
+    const Camera before = v.camera();
+    send_mouse(&v, QEvent::MouseButtonPress, at(v, 0.5, 0.5), Qt::RightButton);
+    send_mouse(&v, QEvent::MouseMove, at(v, 0.6, 0.5), Qt::RightButton);
+    send_mouse(&v, QEvent::MouseButtonRelease, at(v, 0.6, 0.5), Qt::RightButton);
+    QVERIFY(length(v.camera().position - before.position) > 1e-3);
+    QCOMPARE(w->session().document().strokes.size(), std::size_t{1});
+  }
+
+  void tabletStrokeCarriesPressureAndTilt() {
+    auto w = open_sphere();
+    SketchView& v = w->view();
+    send_tablet(&v, QEvent::TabletPress, at(v, 0.4, 0.4), 0.2, 10);
+    for (int i = 1; i <= 30; ++i)
+      send_tablet(&v, QEvent::TabletMove, at(v, 0.4 + 0.2 * i / 30, 0.4 + 0.2 * i / 30),
+                  0.2 + 0.7 * i / 30, 10 + i);
+    send_tablet(&v, QEvent::TabletRelease, at(v, 0.6, 0.6), 0.0, 40);
+    const auto& strokes = w->session().document().strokes;
+    QCOMPARE(strokes.size(), std::size_t{1});
+    const auto& samples = strokes[0].stroke.samples;
+    QCOMPARE(samples.size(), std::size_t{31});
+    QVERIFY(std::abs(samples.front().pressure - 0.2) < 1e-3);
+    QVERIFY(std::abs(samples.back().pressure - 0.9) < 1e-3);
+    QCOMPARE(samples.back().tilt_x, 40.0);
+    check_points_on_mesh(strokes[0]);
+    // Width follows pressure along the curve.
+    const auto pieces = evaluate_curve(strokes[0].curve, strokes[0].projection, strokes[0].width);
+    QVERIFY(!pieces.empty());
+    QVERIFY(pieces.back().back().width > 2.5 * pieces.front().front().width);
+  }
+
+  void undoRedoRestoresTheDocumentExactly() {
+    auto w = open_sphere();
+    SketchView& v = w->view();
+    const std::string empty = json_of(w->session());
+    send_mouse(&v, QEvent::MouseButtonPress, at(v, 0.4, 0.45), Qt::LeftButton);
+    for (int i = 1; i <= 20; ++i)
+      send_mouse(&v, QEvent::MouseMove, at(v, 0.4 + 0.01 * i, 0.45), Qt::LeftButton);
+    send_mouse(&v, QEvent::MouseButtonRelease, at(v, 0.6, 0.45), Qt::LeftButton);
+    const std::string one = json_of(w->session());
+    QVERIFY(one != empty);
+    QUndoStack* undo = w->session().undo_stack();
+    QCOMPARE(undo->undoText(), QString("Add stroke 1"));
+    undo->undo();
+    QCOMPARE(json_of(w->session()), empty);
+    undo->redo();
+    QCOMPARE(json_of(w->session()), one);
+    // Erase mode: a click on the stroke deletes it, undoably.
+    w->set_mode(ToolMode::erase);
+    send_mouse(&v, QEvent::MouseButtonPress, at(v, 0.5, 0.45), Qt::LeftButton);
+    send_mouse(&v, QEvent::MouseButtonRelease, at(v, 0.5, 0.45), Qt::LeftButton);
+    QCOMPARE(w->session().document().strokes.size(), std::size_t{0});
+    QVERIFY(undo->undoText().startsWith("Delete stroke"));
+    undo->undo();
+    QCOMPARE(json_of(w->session()), one);
+  }
+
+  void ctrlSSavesWithoutADialogAndReopensIdentically() {
+    const QString path = dir_.path() + "/saved.sketch.json";
+    auto w = open_sphere(path);
+    SketchView& v = w->view();
+    send_mouse(&v, QEvent::MouseButtonPress, at(v, 0.45, 0.55), Qt::LeftButton);
+    for (int i = 1; i <= 25; ++i)
+      send_mouse(&v, QEvent::MouseMove, at(v, 0.45 + 0.004 * i, 0.55 - 0.006 * i), Qt::LeftButton);
+    send_mouse(&v, QEvent::MouseButtonRelease, at(v, 0.55, 0.4), Qt::LeftButton);
+    QVERIFY(w->session().modified());
+    // Xvfb has no window manager to activate windows; shortcuts need an active window.
+    QApplication::setActiveWindow(w.get());
+    QTest::keyClick(w.get(), Qt::Key_S, Qt::ControlModifier);
+    QVERIFY(QFileInfo::exists(path));
+    QVERIFY(!w->session().modified());
+    const std::string saved = document_to_json(w->session().document(), dir_.path().toStdString());
+
+    MainWindow again;
+    again.show();
+    QSignalSpy opened(&again.files(), &DocumentFiles::opened);
+    again.files().open(path);
+    QVERIFY(opened.wait(60000));
+    QCOMPARE(again.session().document().strokes.size(), std::size_t{1});
+    QCOMPARE(document_to_json(again.session().document(), dir_.path().toStdString()), saved);
+    QCOMPARE(again.session().scans().size(), std::size_t{1});
+  }
+
+  void noArgumentStartOpensTheSampleScan() {
+    const QString png = dir_.path() + "/start.png";
+    QProcess app;
+    app.start(SKETCH_APP, {"--screenshot", png, "--quit"});
+    QVERIFY(app.waitForFinished(120000));
+    QCOMPARE(app.exitCode(), 0);
+    const QImage shot(png);
+    QVERIFY(!shot.isNull());
+    // The dragon fills part of the view: many pixels differ from the background's colours.
+    int lit = 0;
+    for (int y = 0; y < shot.height(); y += 4)
+      for (int x = 0; x < shot.width(); x += 4)
+        lit += qRed(shot.pixel(x, y)) > 150 ? 1 : 0;
+    QVERIFY2(lit > 200, qPrintable(QString("only %1 bright pixels").arg(lit)));
+  }
+
+  void renderingMatchesTheBaseline() {
+    auto w = open_sphere();
+    w->strokes_panel().hide();
+    w->view().setFixedSize(480, 360);
+    QTest::qWait(100);
+    w->view().camera_controller().apply(front_camera());
+    std::vector<PenSample> samples;
+    for (int i = 0; i <= 200; ++i) {
+      PenSample s;
+      s.x = 140 + i;
+      s.y = 180 + 60 * std::sin(i / 30.0);
+      s.pressure = 0.3 + 0.7 * i / 200;
+      s.time = i / 200.0;
+      samples.push_back(s);
+    }
+    replay_stroke(*w, samples);
+    QCOMPARE(w->session().document().strokes.size(), std::size_t{1});
+    w->view().render();
+    const QImage actual = w->view().grabFramebuffer();
+    QDir().mkpath(SKETCH_ACTUAL_DIR);
+    const QString baseline = QString(SKETCH_BASELINES) + "/sphere_stroke.png";
+    if (qEnvironmentVariableIsSet("SKETCH3D_UPDATE_BASELINES")) actual.save(baseline);
+    const QImage expected(baseline);
+    // Threshold: a pixel changes when a channel moves by more than 48 of 255 (beyond
+    // anti-aliasing and rasteriser rounding); at most 1% of the pixels may change (a stroke
+    // or mesh that moved, vanished or changed colour changes far more).
+    const auto d = testing::compare_images(actual, expected, 48);
+    if (!d.comparable || d.changed_fraction > 0.01) {
+      const QString out = QString(SKETCH_ACTUAL_DIR) + "/sphere_stroke.png";
+      actual.save(out);
+      QFAIL(qPrintable(QString("image differs from %1: %2% of pixels changed; actual saved as %3")
+                           .arg(baseline)
+                           .arg(d.changed_fraction * 100)
+                           .arg(out)));
+    }
+  }
+};
+
+QTEST_MAIN(AppTest)
+#include "app_test.moc"
