@@ -1,8 +1,13 @@
 #include "sketch/bvh_builder.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_invoke.h>
+#include <tbb/task_arena.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -12,75 +17,290 @@ namespace {
 // Past this depth every builder switches to object-median splits, which halve the node each
 // time: that bounds the tree depth (and so the traversal stack) whatever the input.
 constexpr std::size_t kMedianFallbackDepth = 32;
+// Subtrees at least this big are built as parallel tasks; nodes at least kParallelScan big
+// compute their bounds and bins in parallel chunks.
+constexpr std::uint32_t kParallelSubtree = 4096;
+constexpr std::uint32_t kParallelScan = 65536;
+constexpr int kScanChunks = 16;
+constexpr int kMaxBins = 256;
 
 bool usable_box(const BBox& b) {
   return !b.empty() && is_finite(b.lower) && is_finite(b.upper);
 }
 
-struct Task {
-  std::uint32_t node;
-  std::uint32_t begin, end;  // range in the reference array
-  std::size_t depth;
+/// A primitive as the builders move it around: its box, centre and index, in one place so that
+/// binning and partitioning read memory in order.
+struct PrimRef {
+  BBox box;
+  Vec3f center;
+  std::uint32_t index;
 };
 
-/// Shared frame of both builders: the reference array, the node array and the work stack.
-/// `split(begin, end, node_box, depth)` returns the split position in (begin, end), or `end`
-/// (or `begin`) to make a leaf.
-template <typename SplitFn>
-Bvh build_tree(std::span<const BBox> boxes, std::span<const Vec3f> centers, SplitFn&& split) {
-  Bvh bvh;
-  std::vector<std::uint32_t> refs;
+std::vector<PrimRef> make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers) {
+  std::vector<PrimRef> refs;
   refs.reserve(boxes.size());
   for (std::uint32_t i = 0; i < boxes.size(); ++i)
-    if (usable_box(boxes[i]) && is_finite(centers[i])) refs.push_back(i);
-  if (refs.empty()) return bvh;
+    if (usable_box(boxes[i]) && is_finite(centers[i])) refs.push_back({boxes[i], centers[i], i});
+  return refs;
+}
 
-  bvh.nodes.reserve(refs.size());
-  bvh.nodes.emplace_back();
-  std::vector<Task> stack{{0, 0, static_cast<std::uint32_t>(refs.size()), 1}};
-  while (!stack.empty()) {
-    const Task task = stack.back();
-    stack.pop_back();
-    BBox box;
-    for (std::uint32_t i = task.begin; i < task.end; ++i)
-      box.grow(boxes[refs[i]]);
-    bvh.nodes[task.node].box = box;
-    const std::uint32_t mid = split(refs.data(), task.begin, task.end, box, task.depth);
-    if (mid <= task.begin || mid >= task.end) {
-      bvh.nodes[task.node].first = task.begin;
-      bvh.nodes[task.node].count = task.end - task.begin;
-      continue;
-    }
-    const auto left = static_cast<std::uint32_t>(bvh.nodes.size());
-    bvh.nodes[task.node].first = left;
-    bvh.nodes[task.node].count = 0;
-    bvh.nodes.emplace_back();
-    bvh.nodes.emplace_back();
-    stack.push_back({left + 1, mid, task.end, task.depth + 1});
-    stack.push_back({left, task.begin, mid, task.depth + 1});
+struct Bounds {
+  BBox box, centroids;
+  void grow(const PrimRef& r) {
+    box.grow(r.box);
+    centroids.grow(r.center);
   }
-  bvh.primitive_indices = std::move(refs);
+  void grow(const Bounds& o) {
+    box.grow(o.box);
+    centroids.grow(o.centroids);
+  }
+};
+
+/// Splits [begin, end) into kScanChunks pieces, runs `body(b, e, chunk)` on each (in parallel
+/// when `parallel`), for results merged in chunk order: the same answer at any thread count.
+template <typename Body>
+void for_chunks(std::uint32_t begin, std::uint32_t end, bool parallel, Body&& body) {
+  const std::uint32_t n = end - begin;
+  auto run = [&](int c) {
+    body(begin + std::uint32_t(std::uint64_t(n) * c / kScanChunks),
+         begin + std::uint32_t(std::uint64_t(n) * (c + 1) / kScanChunks), c);
+  };
+  if (parallel)
+    tbb::parallel_for(0, kScanChunks, run);
+  else
+    for (int c = 0; c < kScanChunks; ++c) run(c);
+}
+
+/// Where a node is split: the plane index after which primitives go left, or a leaf/median.
+struct Split {
+  enum Kind { leaf, median, plane } kind;
+  int axis = 0;
+  int plane_index = 0;
+};
+
+class Builder {
+ public:
+  template <typename Decide>
+  Builder(std::vector<PrimRef>& refs, bool parallel, Decide&& decide)
+      : refs_(refs), parallel_(parallel), decide_(decide) {}
+
+  /// Builds the subtree over refs_[begin, end) whose root is out[root]; its other nodes are
+  /// appended to `out` depth first (left subtree, then right), as a serial stack build would.
+  void build(std::vector<BvhNode>& out, std::uint32_t root, std::uint32_t begin,
+             std::uint32_t end, std::size_t depth) {
+    const Bounds b = bounds(begin, end);
+    out[root].box = b.box;
+    const std::uint32_t mid = decide_(refs_.data(), begin, end, b, depth,
+                                      parallel_ && end - begin >= kParallelScan);
+    if (mid <= begin || mid >= end) {
+      out[root].first = begin;
+      out[root].count = end - begin;
+      return;
+    }
+    const auto left = static_cast<std::uint32_t>(out.size());
+    out[root].first = left;
+    out[root].count = 0;
+    out.emplace_back();
+    out.emplace_back();
+    if (!parallel_ || end - begin < kParallelSubtree) {
+      build(out, left, begin, mid, depth + 1);
+      build(out, left + 1, mid, end, depth + 1);
+      return;
+    }
+    // Each side into its own array, then appended in order with inner indices shifted.
+    std::vector<BvhNode> l(1), r(1);
+    tbb::parallel_invoke([&] { build(l, 0, begin, mid, depth + 1); },
+                         [&] { build(r, 0, mid, end, depth + 1); });
+    append(out, left, l);
+    append(out, left + 1, r);
+  }
+
+ private:
+  static void append(std::vector<BvhNode>& out, std::uint32_t slot, std::vector<BvhNode>& part) {
+    const auto base = static_cast<std::uint32_t>(out.size());
+    for (BvhNode& n : part)
+      if (!n.is_leaf()) n.first = base + n.first - 1;  // local index 1 lands on `base`
+    out[slot] = part[0];
+    out.insert(out.end(), part.begin() + 1, part.end());
+  }
+
+  Bounds bounds(std::uint32_t begin, std::uint32_t end) const {
+    if (end - begin < kParallelScan) {
+      Bounds b;
+      for (std::uint32_t i = begin; i < end; ++i) b.grow(refs_[i]);
+      return b;
+    }
+    std::array<Bounds, kScanChunks> part;
+    for_chunks(begin, end, parallel_, [&](std::uint32_t b, std::uint32_t e, int c) {
+      for (std::uint32_t i = b; i < e; ++i) part[c].grow(refs_[i]);
+    });
+    Bounds all;
+    for (const Bounds& p : part) all.grow(p);
+    return all;
+  }
+
+  std::vector<PrimRef>& refs_;
+  bool parallel_;
+  std::function<std::uint32_t(PrimRef*, std::uint32_t, std::uint32_t, const Bounds&, std::size_t,
+                              bool)>
+      decide_;
+};
+
+template <typename Decide>
+Bvh build_tree(std::span<const BBox> boxes, std::span<const Vec3f> centers, int threads,
+               Decide&& decide) {
+  Bvh bvh;
+  std::vector<PrimRef> refs = make_refs(boxes, centers);
+  if (refs.empty()) return bvh;
+  auto run = [&](bool parallel) {
+    bvh.nodes.reserve(parallel ? 1 : refs.size());
+    bvh.nodes.emplace_back();
+    Builder builder(refs, parallel, decide);
+    builder.build(bvh.nodes, 0, 0, static_cast<std::uint32_t>(refs.size()), 1);
+  };
+  if (threads == 1) {
+    run(false);
+  } else if (threads <= 0) {
+    run(true);
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute([&] { run(true); });
+  }
+  bvh.nodes.shrink_to_fit();
+  bvh.primitive_indices.resize(refs.size());
+  for (std::size_t i = 0; i < refs.size(); ++i) bvh.primitive_indices[i] = refs[i].index;
   return bvh;
 }
 
-BBox centroid_bounds(const std::uint32_t* refs, std::uint32_t begin, std::uint32_t end,
-                     std::span<const Vec3f> centers) {
-  BBox cb;
-  for (std::uint32_t i = begin; i < end; ++i)
-    cb.grow(centers[refs[i]]);
-  return cb;
+/// Object median along the longest axis of the centroid bounds.
+std::uint32_t median_split(PrimRef* refs, std::uint32_t begin, std::uint32_t end,
+                           const BBox& centroids) {
+  const int axis = max_dimension(centroids.diagonal());
+  const std::uint32_t mid = begin + (end - begin) / 2;
+  std::nth_element(refs + begin, refs + mid, refs + end,
+                   [&](const PrimRef& a, const PrimRef& b) {
+                     return a.center[axis] < b.center[axis];
+                   });
+  return mid;
 }
 
-/// Object median along the longest axis of the centroid bounds.
-std::uint32_t median_split(std::uint32_t* refs, std::uint32_t begin, std::uint32_t end,
-                           std::span<const Vec3f> centers) {
-  const BBox cb = centroid_bounds(refs, begin, end, centers);
-  const int axis = max_dimension(cb.diagonal());
-  const std::uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(refs + begin, refs + mid, refs + end, [&](std::uint32_t a, std::uint32_t b) {
-    return centers[a][axis] < centers[b][axis];
+/// A bin: plain data, so a node's bins can live on the stack without being constructed.
+struct Bin {
+  float lower[3], upper[3];
+  std::uint32_t count;
+  void reset() {
+    for (int a = 0; a < 3; ++a) {
+      lower[a] = std::numeric_limits<float>::infinity();
+      upper[a] = -std::numeric_limits<float>::infinity();
+    }
+    count = 0;
+  }
+  void grow(const BBox& b) {
+    for (int a = 0; a < 3; ++a) {
+      lower[a] = std::min(lower[a], b.lower[a]);
+      upper[a] = std::max(upper[a], b.upper[a]);
+    }
+  }
+  void grow(const Bin& b) {
+    for (int a = 0; a < 3; ++a) {
+      lower[a] = std::min(lower[a], b.lower[a]);
+      upper[a] = std::max(upper[a], b.upper[a]);
+    }
+    count += b.count;
+  }
+  BBox box() const { return {{lower[0], lower[1], lower[2]}, {upper[0], upper[1], upper[2]}}; }
+};
+struct AxisBins {
+  Bin bin[3][kMaxBins];
+  void reset(int bins) {
+    for (auto& axis : bin)
+      for (int k = 0; k < bins; ++k) axis[k].reset();
+  }
+};
+
+int bin_of(float c, float lower, float scale, int bins) {
+  return std::min(bins - 1, static_cast<int>((c - lower) * scale));
+}
+
+/// The binned SAH decision for one node (Wald 2007): all three axes binned in one pass.
+std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_leaf, PrimRef* refs,
+                        std::uint32_t begin, std::uint32_t end, const Bounds& b,
+                        std::size_t depth, bool parallel) {
+  const std::uint32_t n = end - begin;
+  if (n <= 1) return end;
+  const BBox& cb = b.centroids;
+  if (depth >= kMedianFallbackDepth) return n <= max_leaf ? end : median_split(refs, begin, end, cb);
+
+  float scale[3];
+  for (int a = 0; a < 3; ++a) {
+    const float extent = cb.upper[a] - cb.lower[a];
+    scale[a] = extent > 0 ? static_cast<float>(bins) / extent : 0.0f;
+  }
+  auto fill = [&](AxisBins& bin, std::uint32_t lo, std::uint32_t hi) {
+    for (std::uint32_t i = lo; i < hi; ++i) {
+      const PrimRef& r = refs[i];
+      for (int a = 0; a < 3; ++a) {
+        Bin& x = bin.bin[a][bin_of(r.center[a], cb.lower[a], scale[a], bins)];
+        x.grow(r.box);
+        ++x.count;
+      }
+    }
+  };
+  AxisBins bin;  // not constructed: reset() initialises the bins in use
+  bin.reset(bins);
+  if (n < kParallelScan) {
+    fill(bin, begin, end);
+  } else {
+    std::vector<AxisBins> part(kScanChunks);
+    for_chunks(begin, end, parallel, [&](std::uint32_t lo, std::uint32_t hi, int c) {
+      part[c].reset(bins);
+      fill(part[c], lo, hi);
+    });
+    for (const AxisBins& p : part)
+      for (int a = 0; a < 3; ++a)
+        for (int k = 0; k < bins; ++k) bin.bin[a][k].grow(p.bin[a][k]);
+  }
+
+  // The cheapest of the bins-1 candidate planes on each axis of the centroid bounds.
+  float best_cost = std::numeric_limits<float>::infinity();
+  int best_axis = -1, best_plane = 0;
+  std::array<float, kMaxBins> right_cost;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (!(cb.upper[axis] - cb.lower[axis] > 0)) continue;
+    BBox acc;
+    std::uint32_t count = 0;
+    for (int k = bins - 1; k > 0; --k) {  // right side of a plane after bin k-1
+      acc.grow(bin.bin[axis][k].box());
+      count += bin.bin[axis][k].count;
+      right_cost[k] = acc.half_area() * static_cast<float>(count);
+    }
+    acc = BBox{};
+    count = 0;
+    for (int k = 0; k < bins - 1; ++k) {
+      acc.grow(bin.bin[axis][k].box());
+      count += bin.bin[axis][k].count;
+      const float cost = acc.half_area() * static_cast<float>(count) + right_cost[k + 1];
+      if (cost < best_cost) {
+        best_cost = cost;
+        best_axis = axis;
+        best_plane = k;
+      }
+    }
+  }
+  if (best_axis < 0) return n <= max_leaf ? end : begin + n / 2;  // all centroids coincide
+  // Compare the split with a leaf, both in units of the node's area.
+  const float split_cost =
+      config.traversal_cost + config.intersection_cost * best_cost / b.box.half_area();
+  const float leaf_cost = config.intersection_cost * static_cast<float>(n);
+  if (n <= max_leaf && leaf_cost <= split_cost) return end;
+
+  const float lower = cb.lower[best_axis], s = scale[best_axis];
+  PrimRef* mid = std::partition(refs + begin, refs + end, [&](const PrimRef& r) {
+    return bin_of(r.center[best_axis], lower, s, bins) <= best_plane;
   });
-  return mid;
+  const auto m = static_cast<std::uint32_t>(mid - refs);
+  if (m == begin || m == end) return median_split(refs, begin, end, cb);
+  return m;
 }
 
 }  // namespace
@@ -88,93 +308,24 @@ std::uint32_t median_split(std::uint32_t* refs, std::uint32_t begin, std::uint32
 Bvh build_median(std::span<const BBox> boxes, std::span<const Vec3f> centers,
                  const MedianConfig& config) {
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
-  return build_tree(boxes, centers,
-                    [&](std::uint32_t* refs, std::uint32_t begin, std::uint32_t end, const BBox&,
-                        std::size_t) -> std::uint32_t {
+  return build_tree(boxes, centers, 1,
+                    [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
+                        std::size_t, bool) -> std::uint32_t {
                       if (end - begin <= max_leaf) return end;
-                      return median_split(refs, begin, end, centers);
+                      return median_split(refs, begin, end, b.centroids);
                     });
 }
 
 Bvh build_sah(std::span<const BBox> boxes, std::span<const Vec3f> centers,
               const SahConfig& config) {
-  const int bins = std::clamp(config.bins, 2, 256);
+  const int bins = std::clamp(config.bins, 2, kMaxBins);
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
-  struct Bin {
-    BBox box;
-    std::uint32_t count = 0;
-  };
-  std::vector<Bin> bin(bins);
-  std::vector<float> right_cost(bins);
-
-  return build_tree(
-      boxes, centers,
-      [&](std::uint32_t* refs, std::uint32_t begin, std::uint32_t end, const BBox& node_box,
-          std::size_t depth) -> std::uint32_t {
-        const std::uint32_t n = end - begin;
-        if (n <= 1) return end;
-        if (depth >= kMedianFallbackDepth)
-          return n <= max_leaf ? end : median_split(refs, begin, end, centers);
-
-        // Find the cheapest of the bins-1 candidate planes on each axis of the centroid bounds.
-        const BBox cb = centroid_bounds(refs, begin, end, centers);
-        float best_cost = std::numeric_limits<float>::infinity();
-        int best_axis = -1, best_plane = 0;
-        for (int axis = 0; axis < 3; ++axis) {
-          const float extent = cb.upper[axis] - cb.lower[axis];
-          if (!(extent > 0)) continue;
-          const float scale = static_cast<float>(bins) / extent;
-          std::fill(bin.begin(), bin.end(), Bin{});
-          for (std::uint32_t i = begin; i < end; ++i) {
-            const std::uint32_t r = refs[i];
-            const int b =
-                std::min(bins - 1, static_cast<int>((centers[r][axis] - cb.lower[axis]) * scale));
-            bin[b].box.grow(boxes[r]);
-            ++bin[b].count;
-          }
-          // Sweep from the right: cost of the right side for a plane after bin b-1.
-          BBox acc;
-          std::uint32_t count = 0;
-          for (int b = bins - 1; b > 0; --b) {
-            acc.grow(bin[b].box);
-            count += bin[b].count;
-            right_cost[b] = acc.half_area() * static_cast<float>(count);
-          }
-          acc = BBox{};
-          count = 0;
-          for (int b = 0; b < bins - 1; ++b) {
-            acc.grow(bin[b].box);
-            count += bin[b].count;
-            const float cost = acc.half_area() * static_cast<float>(count) + right_cost[b + 1];
-            if (cost < best_cost) {
-              best_cost = cost;
-              best_axis = axis;
-              best_plane = b;
-            }
-          }
-        }
-        if (best_axis < 0) {
-          // All centroids coincide: no plane separates them.
-          return n <= max_leaf ? end : begin + n / 2;
-        }
-        // Compare the split with a leaf, both in units of the node's area.
-        const float split_cost =
-            config.traversal_cost + config.intersection_cost * best_cost / node_box.half_area();
-        const float leaf_cost = config.intersection_cost * static_cast<float>(n);
-        if (n <= max_leaf && leaf_cost <= split_cost) return end;
-
-        // Partition around the chosen plane.
-        const float extent = cb.upper[best_axis] - cb.lower[best_axis];
-        const float scale = static_cast<float>(bins) / extent;
-        const float lower = cb.lower[best_axis];
-        std::uint32_t* mid = std::partition(refs + begin, refs + end, [&](std::uint32_t r) {
-          return std::min(bins - 1, static_cast<int>((centers[r][best_axis] - lower) * scale)) <=
-                 best_plane;
-        });
-        const auto m = static_cast<std::uint32_t>(mid - refs);
-        if (m == begin || m == end) return median_split(refs, begin, end, centers);
-        return m;
-      });
+  return build_tree(boxes, centers, config.threads,
+                    [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
+                        std::size_t depth, bool parallel) {
+                      return sah_split(config, bins, max_leaf, refs, begin, end, b, depth,
+                                       parallel);
+                    });
 }
 
 }  // namespace sketch

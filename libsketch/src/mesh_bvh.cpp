@@ -1,63 +1,210 @@
 #include "sketch/mesh_bvh.h"
 
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <new>
+#include <stdexcept>
 #include <vector>
 
 #include "sketch/triangle.h"
+#include "leaf_intersect.h"
+#include "packet_traversal.h"
+#include "wide_traversal.h"
 
 namespace sketch {
 namespace {
 
+void check_cpu() {
+#if defined(__AVX2__)
+  if (!__builtin_cpu_supports("avx2"))
+    throw std::runtime_error("libsketch was built with SKETCH_SIMD=avx2 but this CPU has no AVX2");
+#endif
+}
+
 Bvh build_for(const TriangleMesh& mesh, const MeshBvh::Options& options) {
+  check_cpu();
   const std::size_t n = mesh.triangle_count();
   std::vector<BBox> boxes(n);
   std::vector<Vec3f> centers(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    if (!triangle_usable(mesh, k)) continue;  // an empty box keeps it out of the tree
-    boxes[k] = mesh.triangle_bounds(k);
-    centers[k] = boxes[k].center();
+  auto prepare = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      if (!triangle_usable(mesh, k)) continue;  // an empty box keeps it out of the tree
+      boxes[k] = mesh.triangle_bounds(k);
+      centers[k] = boxes[k].center();
+    }
+  };
+  const int threads = options.build_threads;
+  auto parallel_prepare = [&] {
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        prepare(r.begin(), r.end());
+                      });
+  };
+  if (threads == 1 || n < 65536)
+    prepare(0, n);
+  else if (threads <= 0)
+    parallel_prepare();
+  else
+    tbb::task_arena(threads).execute(parallel_prepare);
+  if (options.builder == BvhBuilder::median) return build_median(boxes, centers, options.median);
+  SahConfig sah = options.sah;
+  sah.threads = threads;
+  return build_sah(boxes, centers, sah);
+}
+
+/// The closest hit so far, ordered by (t, triangle id).
+struct Closest {
+  MeshHit hit{0, 0, 0, 0};
+  std::uint64_t leaf = 0;
+  bool found = false;
+
+  bool improves(float t, std::uint32_t k) const {
+    return !found || t < hit.t || (t == hit.t && k < hit.triangle);
   }
-  return options.builder == BvhBuilder::median ? build_median(boxes, centers, options.median)
-                                               : build_sah(boxes, centers, options.sah);
+};
+
+/// Tests the triangles of one leaf, four at a time, keeps the best hit; returns the new
+/// pruning bound.
+struct LeafTester {
+  const float* vertices;
+  const std::uint32_t* ids;
+  const detail::LeafRay lr;
+  const Ray& ray;
+  Closest best;
+
+  float operator()(std::uint64_t ref, float bound) {
+    const std::uint32_t first = wide_leaf_first(ref);
+    const std::uint32_t count = wide_leaf_count(ref);
+    const float* base = vertices + std::size_t(9) * first;
+    for (std::uint32_t g = 0; g < count; g += 4) {
+      const int lanes = static_cast<int>(count - g < 4 ? count - g : 4);
+      detail::LeafHits h;
+      unsigned mask = detail::intersect_leaf4(lr, base, count, g, lanes, ray.t_min, bound, h);
+      while (mask) {
+        const int i = __builtin_ctz(mask);
+        mask &= mask - 1;
+        const std::uint32_t k = ids[first + g + i];
+        if (!best.improves(h.t[i], k)) continue;
+        best.hit = {h.t[i], k, h.b1[i], h.b2[i]};
+        best.leaf = ref;
+        best.found = true;
+      }
+      if (best.found) bound = detail::prune_bound(best.hit.t, ray.t_max);
+    }
+    return bound;
+  }
+};
+
+/// Lays the leaves' vertices out structure-of-arrays (leaf_intersect.h).
+std::vector<float> leaf_vertices(const TriangleMesh& mesh, const WideBvh& wide,
+                                 const std::vector<std::uint32_t>& ids) {
+  std::vector<float> out(9 * ids.size() + detail::kLeafTailPadding, 0.0f);
+  for (const WideNode& node : wide.nodes)
+    for (std::uint64_t ref : node.child) {
+      if (!wide_is_leaf(ref)) continue;
+      const std::uint32_t first = wide_leaf_first(ref), count = wide_leaf_count(ref);
+      float* base = out.data() + std::size_t(9) * first;
+      for (std::uint32_t i = 0; i < count; ++i) {
+        const auto& t = mesh.triangles[ids[first + i]];
+        for (int j = 0; j < 3; ++j)
+          for (int a = 0; a < 3; ++a) base[(3 * j + a) * count + i] = mesh.positions[t[j]][a];
+      }
+    }
+  return out;
 }
 
 }  // namespace
 
 MeshBvh::MeshBvh(const TriangleMesh& mesh, const Options& options)
-    : mesh_(&mesh), options_(options), bvh_(build_for(mesh, options)) {}
+    : mesh_(&mesh), options_(options) {
+  Bvh binary = build_for(mesh, options);
+  wide_ = build_wide(binary);
+  leaf_vertices_ = leaf_vertices(mesh, wide_, binary.primitive_indices);
+  if (options.keep_binary_tree) {
+    ids_ = binary.primitive_indices;
+    bvh_ = std::move(binary);
+    std::call_once(binary_once_, [] {});
+  } else {
+    ids_ = std::move(binary.primitive_indices);
+  }
+}
+
+const Bvh& MeshBvh::bvh() const {
+  std::call_once(binary_once_, [this] { bvh_ = build_for(*mesh_, options_); });
+  return bvh_;
+}
 
 std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray) const {
-  const WatertightRay wr(ray);
-  MeshHit best{ray.t_max, 0, 0, 0};
-  bool found = false;
-  const auto& tris = mesh_->triangles;
-  const auto& pos = mesh_->positions;
-  traverse_closest(bvh_, ray, [&](std::uint32_t first, std::uint32_t count, float t_max) {
-    for (std::uint32_t i = first; i < first + count; ++i) {
-      const std::uint32_t k = bvh_.primitive_indices[i];
-      TriangleHit h;
-      if (intersect_watertight(wr, pos[tris[k][0]], pos[tris[k][1]], pos[tris[k][2]], ray.t_min,
-                               t_max, h)) {
-        t_max = h.t;
-        best = {h.t, k, h.b1, h.b2};
-        found = true;
-      }
+  std::uint64_t hint = 0;
+  return closest_hit(ray, hint);
+}
+
+std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray, std::uint64_t& hint) const {
+  LeafTester leaf{leaf_vertices_.data(), ids_.data(), detail::LeafRay(WatertightRay(ray)), ray,
+                  {}};
+  float bound = ray.t_max;
+  std::uint64_t skip = 0;
+  if (wide_is_leaf(hint) && std::uint64_t(wide_leaf_first(hint)) + wide_leaf_count(hint) <=
+                                ids_.size()) {
+    bound = leaf(hint, bound);
+    skip = hint;
+  }
+  detail::traverse_wide_closest(wide_, ray, bound, skip, leaf);
+  hint = leaf.best.found ? leaf.best.leaf : 0;
+  if (!leaf.best.found) return std::nullopt;
+  return leaf.best.hit;
+}
+
+void MeshBvh::closest_hits(std::span<const Ray> rays,
+                           std::span<std::optional<MeshHit>> out) const {
+  constexpr int kP = detail::kPacketSize;
+  std::size_t i = 0;
+  while (i < rays.size()) {
+    // The run of rays sharing ray i's origin, at most one packet.
+    std::size_t end = i + 1;
+    while (end < rays.size() && end - i < kP && rays[end].origin == rays[i].origin) ++end;
+    const int n = static_cast<int>(end - i);
+    if (n == 1) {
+      out[i] = closest_hit(rays[i]);
+      ++i;
+      continue;
     }
-    return t_max;
-  });
-  if (!found) return std::nullopt;
-  return best;
+    // LeafTester and WideRay have no default constructor: build them in raw storage.
+    alignas(LeafTester) unsigned char tester_storage[kP * sizeof(LeafTester)];
+    alignas(detail::WideRay) unsigned char wray_storage[kP * sizeof(detail::WideRay)];
+    auto* testers = reinterpret_cast<LeafTester*>(tester_storage);
+    auto* wrays = reinterpret_cast<detail::WideRay*>(wray_storage);
+    float bounds[kP];
+    for (int k = 0; k < n; ++k) {
+      const Ray& r = rays[i + k];
+      new (&testers[k]) LeafTester{leaf_vertices_.data(), ids_.data(),
+                                   detail::LeafRay(WatertightRay(r)), r, {}};
+      new (&wrays[k]) detail::WideRay(r);
+      bounds[k] = r.t_max;
+    }
+    detail::traverse_wide_packet(wide_, rays.data() + i, wrays, n, bounds,
+                                 [&](int k, std::uint64_t ref, float bound) {
+                                   return testers[k](ref, bound);
+                                 });
+    for (int k = 0; k < n; ++k) {
+      const Closest& b = testers[k].best;
+      out[i + k] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
+    }
+    i = end;
+  }
 }
 
 bool MeshBvh::any_hit(const Ray& ray) const {
-  const WatertightRay wr(ray);
-  const auto& tris = mesh_->triangles;
-  const auto& pos = mesh_->positions;
-  return traverse_any(bvh_, ray, [&](std::uint32_t first, std::uint32_t count) {
-    for (std::uint32_t i = first; i < first + count; ++i) {
-      const std::uint32_t k = bvh_.primitive_indices[i];
-      TriangleHit h;
-      if (intersect_watertight(wr, pos[tris[k][0]], pos[tris[k][1]], pos[tris[k][2]], ray.t_min,
-                               ray.t_max, h))
+  const detail::LeafRay lr{WatertightRay(ray)};
+  return detail::traverse_wide_any(wide_, ray, [&](std::uint64_t ref) {
+    const std::uint32_t first = wide_leaf_first(ref);
+    const std::uint32_t count = wide_leaf_count(ref);
+    const float* base = leaf_vertices_.data() + std::size_t(9) * first;
+    for (std::uint32_t g = 0; g < count; g += 4) {
+      const int lanes = static_cast<int>(count - g < 4 ? count - g : 4);
+      detail::LeafHits h;
+      if (detail::intersect_leaf4(lr, base, count, g, lanes, ray.t_min, ray.t_max, h))
         return true;
     }
     return false;
@@ -66,23 +213,29 @@ bool MeshBvh::any_hit(const Ray& ray) const {
 
 BvhStats MeshBvh::stats() const {
   if (options_.builder == BvhBuilder::sah)
-    return bvh_.stats(options_.sah.traversal_cost, options_.sah.intersection_cost);
-  return bvh_.stats();
+    return bvh().stats(options_.sah.traversal_cost, options_.sah.intersection_cost);
+  return bvh().stats();
+}
+
+std::size_t MeshBvh::memory_bytes() const {
+  return bvh_.nodes.capacity() * sizeof(BvhNode) +
+         bvh_.primitive_indices.capacity() * sizeof(std::uint32_t) +
+         wide_.nodes.capacity() * sizeof(WideNode) + ids_.capacity() * sizeof(std::uint32_t) +
+         leaf_vertices_.capacity() * sizeof(float);
 }
 
 std::optional<MeshHit> closest_hit_brute_force(const TriangleMesh& mesh, const Ray& ray) {
   const WatertightRay wr(ray);
   std::optional<MeshHit> best;
-  float t_max = ray.t_max;
   for (std::uint32_t k = 0; k < mesh.triangle_count(); ++k) {
     if (!triangle_usable(mesh, k)) continue;
     const auto& t = mesh.triangles[k];
     TriangleHit h;
-    if (intersect_watertight(wr, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]],
-                             ray.t_min, t_max, h)) {
-      t_max = h.t;
+    // In id order, so a strictly smaller t is needed to replace: the lowest id wins ties.
+    if (detail::watertight(wr, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]],
+                           ray.t_min, ray.t_max, h) &&
+        (!best || h.t < best->t))
       best = MeshHit{h.t, k, h.b1, h.b2};
-    }
   }
   return best;
 }

@@ -42,47 +42,7 @@ WatertightRay::WatertightRay(const Ray& ray) : origin(ray.origin) {
 
 bool intersect_watertight(const WatertightRay& ray, const Vec3f& v0, const Vec3f& v1,
                           const Vec3f& v2, float t_min, float t_max, TriangleHit& hit) {
-  // Vertices relative to the ray origin, sheared so the ray runs along +z through (0, 0).
-  const Vec3f a = v0 - ray.origin;
-  const Vec3f b = v1 - ray.origin;
-  const Vec3f c = v2 - ray.origin;
-  const float ax = a[ray.kx] - ray.sx * a[ray.kz];
-  const float ay = a[ray.ky] - ray.sy * a[ray.kz];
-  const float bx = b[ray.kx] - ray.sx * b[ray.kz];
-  const float by = b[ray.ky] - ray.sy * b[ray.kz];
-  const float cx = c[ray.kx] - ray.sx * c[ray.kz];
-  const float cy = c[ray.ky] - ray.sy * c[ray.kz];
-
-  // Scaled barycentrics: 2D edge functions of the projected triangle at the origin.
-  float u = cx * by - cy * bx;
-  float v = ax * cy - ay * cx;
-  float w = bx * ay - by * ax;
-  if (u == 0.0f || v == 0.0f || w == 0.0f) {
-    // The sign of an edge function that rounds to zero is undecided in float; in double the
-    // products of floats are exact, so the sign is right and shared edges cannot leak.
-    u = static_cast<float>(double(cx) * double(by) - double(cy) * double(bx));
-    v = static_cast<float>(double(ax) * double(cy) - double(ay) * double(cx));
-    w = static_cast<float>(double(bx) * double(ay) - double(by) * double(ax));
-  }
-  if ((u < 0 || v < 0 || w < 0) && (u > 0 || v > 0 || w > 0)) return false;
-  const float det = u + v + w;
-  if (det == 0.0f) return false;
-
-  const float az = ray.sz * a[ray.kz];
-  const float bz = ray.sz * b[ray.kz];
-  const float cz = ray.sz * c[ray.kz];
-  const float t_scaled = u * az + v * bz + w * cz;
-  // Compare t against the range without dividing, keeping the sign of det.
-  const float sign = det < 0 ? -1.0f : 1.0f;
-  const float ts = t_scaled * sign;
-  const float ds = det * sign;
-  if (!(ts > t_min * ds) || !(ts < t_max * ds)) return false;
-
-  const float inv_det = 1.0f / det;
-  hit.t = t_scaled * inv_det;
-  hit.b1 = v * inv_det;
-  hit.b2 = w * inv_det;
-  return true;
+  return detail::watertight(ray, v0, v1, v2, t_min, t_max, hit);
 }
 
 }  // namespace sketch

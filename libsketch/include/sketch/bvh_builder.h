@@ -20,6 +20,9 @@ struct SahConfig {
   float traversal_cost = 1.0f;
   /// Cost of one ray/primitive test.
   float intersection_cost = 1.0f;
+  /// Threads for the build (oneTBB): 1 builds serially, 0 uses every available core. The tree
+  /// is the same, node for node, whatever the thread count.
+  int threads = 1;
 };
 
 struct MedianConfig {
@@ -29,7 +32,8 @@ struct MedianConfig {
 
 /// Binned surface-area-heuristic builder: each node tries `bins` bins on every axis of its
 /// centroid bounds and keeps the cheapest split, or makes a leaf when that is cheaper.
-/// Primitives with empty or non-finite boxes are left out of the tree.
+/// Primitives with empty or non-finite boxes are left out of the tree. Large nodes are binned
+/// in parallel and subtrees built in parallel when config.threads != 1.
 Bvh build_sah(std::span<const BBox> boxes, std::span<const Vec3f> centers,
               const SahConfig& config = {});
 

@@ -2,12 +2,16 @@
 #pragma once
 
 #include <cstdint>
+#include <mutex>
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "sketch/bvh.h"
 #include "sketch/bvh_builder.h"
 #include "sketch/mesh.h"
 #include "sketch/ray.h"
+#include "sketch/wide_bvh.h"
 
 namespace sketch {
 
@@ -21,10 +25,25 @@ struct MeshHit {
 
 enum class BvhBuilder { sah, median };
 
+/// SAH constants tuned for the 8-wide traversal (docs/performance.md): intersections cost about
+/// half a wide-node visit per triangle, leaves up to 4 triangles.
+inline SahConfig wide_sah_config() {
+  SahConfig c;
+  c.intersection_cost = 0.5f;
+  c.max_leaf_size = 4;
+  return c;
+}
+
 struct MeshBvhOptions {
   BvhBuilder builder = BvhBuilder::sah;
-  SahConfig sah{};
+  SahConfig sah = wide_sah_config();
   MedianConfig median{};
+  /// Threads for the build (oneTBB): 0 uses every available core, 1 builds serially. Overrides
+  /// sah.threads. The tree does not depend on it.
+  int build_threads = 0;
+  /// Keep the binary tree after collapsing it (bvh() otherwise rebuilds it on first use, the
+  /// same tree; the queries never need it).
+  bool keep_binary_tree = false;
 };
 
 class MeshBvh {
@@ -35,22 +54,44 @@ class MeshBvh {
   /// this object and must not change while it is used.
   explicit MeshBvh(const TriangleMesh& mesh, const Options& options = {});
 
-  /// Closest hit with t in (ray.t_min, ray.t_max).
+  /// Closest hit with t in (ray.t_min, ray.t_max): the smallest t, and of hits with equal t the
+  /// lowest triangle id, so the answer does not depend on the order the tree is visited in.
   std::optional<MeshHit> closest_hit(const Ray& ray) const;
+  /// The same answer as closest_hit(ray), found faster when `hint` names the leaf of a nearby
+  /// earlier hit (see StrokeCaster): that leaf is tested first and a hit there bounds the
+  /// search. On return `hint` is the leaf of this hit (0 after a miss).
+  std::optional<MeshHit> closest_hit(const Ray& ray, std::uint64_t& hint) const;
+  /// closest_hit of each ray, in order (out.size() >= rays.size()). Runs of consecutive rays
+  /// from one origin (a stroke, a camera's rays) are traced together in packets of eight,
+  /// which fetches each node once per packet; other rays are traced one by one.
+  void closest_hits(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) const;
   /// True if anything is hit with t in (ray.t_min, ray.t_max).
   bool any_hit(const Ray& ray) const;
 
-  const Bvh& bvh() const { return bvh_; }
+  /// The binary tree the wide tree was collapsed from (rebuilt on first use unless
+  /// options.keep_binary_tree; thread-safe).
+  const Bvh& bvh() const;
+  /// The 8-wide tree the queries run on.
+  const WideBvh& wide() const { return wide_; }
   const TriangleMesh& mesh() const { return *mesh_; }
   BvhStats stats() const;
+  /// Bytes of the acceleration structure: wide nodes, triangle ids and vertices in leaf order,
+  /// and the binary tree while it is kept. The mesh's own arrays are not counted.
+  std::size_t memory_bytes() const;
 
  private:
   const TriangleMesh* mesh_;
   Options options_;
-  Bvh bvh_;
+  WideBvh wide_;
+  std::vector<std::uint32_t> ids_;          ///< triangle id of each leaf slot
+  /// Vertices in leaf order, each leaf structure-of-arrays (see src/leaf_intersect.h).
+  std::vector<float> leaf_vertices_;
+  mutable std::once_flag binary_once_;
+  mutable Bvh bvh_;
 };
 
-/// Closest hit by testing every triangle: the ground truth the BVH is checked against.
+/// Closest hit by testing every triangle: the ground truth the BVH is checked against (same
+/// tie rule as MeshBvh::closest_hit).
 std::optional<MeshHit> closest_hit_brute_force(const TriangleMesh& mesh, const Ray& ray);
 
 }  // namespace sketch

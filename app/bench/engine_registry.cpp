@@ -1,0 +1,36 @@
+// Engine names as --engines spells them, and which of them this build has.
+#include <utility>
+
+#include "bench/engine_factories.h"
+
+namespace sketch::bench {
+
+std::vector<std::string> known_engines() {
+  return {"sketch", "sketch-plain", "embree", "embree-robust", "cgal", "vtk-static", "vtk-obb"};
+}
+
+std::unique_ptr<Engine> make_engine(const std::string& name) {
+  if (name == "sketch") return make_sketch_engine(false);
+  if (name == "sketch-plain") return make_sketch_engine(true);
+#ifdef SKETCH_BENCH_HAVE_EMBREE
+  if (name == "embree") return make_embree_engine(false);
+  if (name == "embree-robust") return make_embree_engine(true);
+#endif
+#ifdef SKETCH_BENCH_HAVE_CGAL
+  if (name == "cgal") return make_cgal_engine();
+#endif
+#ifdef SKETCH_BENCH_HAVE_VTK
+  if (name == "vtk-static") return make_vtk_engine(VtkLocator::static_cell);
+  if (name == "vtk-obb") return make_vtk_engine(VtkLocator::obb_tree);
+#endif
+  return nullptr;
+}
+
+std::vector<std::string> available_engines() {
+  std::vector<std::string> names;
+  for (const std::string& n : known_engines())
+    if (make_engine(n)) names.push_back(n);
+  return names;
+}
+
+}  // namespace sketch::bench
