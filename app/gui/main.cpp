@@ -4,7 +4,9 @@
 // Options for demos, measurements and tests:
 //   --replay STROKE.csv   draw a stroke file (x,y,pressure,time) into the view once loaded,
 //                         then log the per-sample latency
-//   --screenshot OUT.png  save the view once loaded (after --replay)
+//   --replay-hid IN.hid   play a pen-tablet recording into the view as if drawn, at the
+//                         recorded pace (--replay-fast: as fast as possible)
+//   --screenshot OUT.png  save the view once loaded (after --replay/--replay-hid)
 //   --quit                quit after the above
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
@@ -20,6 +22,7 @@
 #include "main_window.h"
 #include "replay.h"
 #include "session.h"
+#include "tablet_input.h"
 
 namespace {
 
@@ -47,9 +50,12 @@ int main(int argc, char** argv) {
   parser.addHelpOption();
   QCommandLineOption mesh("mesh", "Open a mesh (PLY, OBJ, STL, VTP, VTK, OFF).", "FILE");
   QCommandLineOption replay("replay", "Draw a stroke file (x,y,pressure,time).", "STROKE.csv");
+  QCommandLineOption replay_hid("replay-hid", "Play a pen-tablet recording (hid-recorder format).",
+                                "IN.hid");
+  QCommandLineOption replay_fast("replay-fast", "Play --replay-hid as fast as possible.");
   QCommandLineOption shot("screenshot", "Save a PNG of the view once loaded.", "OUT.png");
   QCommandLineOption quit("quit", "Quit after --replay/--screenshot.");
-  parser.addOptions({mesh, replay, shot, quit});
+  parser.addOptions({mesh, replay, replay_hid, replay_fast, shot, quit});
   parser.addPositionalArgument("document", "A .sketch.json document (created if missing).");
   parser.process(app);
 
@@ -70,19 +76,33 @@ int main(int argc, char** argv) {
     window.files().new_document(sample.isEmpty() ? QStringList{} : QStringList{sample}, {}, true);
   }
 
-  if (parser.isSet(replay) || parser.isSet(shot) || parser.isSet(quit)) {
-    const QString stroke = parser.value(replay), png = parser.value(shot);
+  if (parser.isSet(replay) || parser.isSet(replay_hid) || parser.isSet(shot) ||
+      parser.isSet(quit)) {
+    const QString stroke = parser.value(replay), hid = parser.value(replay_hid),
+                  png = parser.value(shot);
     const bool quit_after = parser.isSet(quit);
+    const auto speed = parser.isSet(replay_fast) ? sketch::gui::PlaybackSpeed::fast
+                                                 : sketch::gui::PlaybackSpeed::realtime;
+    auto finish = [&window, png, quit_after](int status) {
+      if (!png.isEmpty() && !window.save_screenshot(png)) {
+        std::fprintf(stderr, "sketch3d: cannot write %s\n", qPrintable(png));
+        status = 1;
+      }
+      if (quit_after) QTimer::singleShot(0, [status] { QApplication::exit(status); });
+    };
     QObject::connect(
         &window.files(), &sketch::gui::DocumentFiles::opened, &window,
-        [&, stroke, png, quit_after] {
+        [&window, stroke, hid, speed, finish] {
           int status = 0;
           if (!stroke.isEmpty() && !sketch::gui::replay_stroke_file(window, stroke)) status = 1;
-          if (!png.isEmpty() && !window.save_screenshot(png)) {
-            std::fprintf(stderr, "sketch3d: cannot write %s\n", qPrintable(png));
-            status = 1;
+          if (hid.isEmpty()) return finish(status);
+          sketch::gui::TabletInput& input = window.tablet_input();
+          QObject::connect(&input, &sketch::gui::TabletInput::replay_finished, &window,
+                           [finish, status] { finish(status); });
+          if (!input.replay_file(hid, speed)) {
+            std::fprintf(stderr, "sketch3d: %s\n", qPrintable(input.last_error()));
+            finish(1);
           }
-          if (quit_after) QTimer::singleShot(0, [status] { QApplication::exit(status); });
         },
         Qt::QueuedConnection);
   }

@@ -24,6 +24,8 @@
 #include "sketch/curve.h"
 #include "stroke_tool.h"
 #include "strokes_panel.h"
+#include "tablet_input.h"
+#include "tablet_input_menu.h"
 
 namespace sketch::gui {
 
@@ -44,6 +46,9 @@ MainWindow::MainWindow()
       this);
   addDockWidget(Qt::RightDockWidgetArea, strokes_panel_);
   addDockWidget(Qt::RightDockWidgetArea, plane_panel_);
+  // The view is what matters: panels stay narrow.
+  strokes_panel_->setMaximumWidth(340);
+  plane_panel_->setMaximumWidth(340);
   gizmo_ = std::make_unique<PlaneGizmo>(
       view_->interactor(), [this](const DrawingPlane& plane, bool finished) {
         if (!finished) return;
@@ -54,6 +59,8 @@ MainWindow::MainWindow()
       });
 
   build_menus();
+  tablet_input_ = new TabletInput(*view_, this);
+  add_input_menu(*this, *tablet_input_);
   build_toolbar();
   build_status_bar();
   // One window: shortcuts work wherever the focus is (line edits still take their own keys).
@@ -91,6 +98,7 @@ MainWindow::MainWindow()
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(plane_panel_, &PlanePanel::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  tablet_input_->restore_settings();
   update_title();
   resize(1280, 800);
 }
@@ -267,7 +275,7 @@ void MainWindow::on_meshes_changed() {
     first_frame_ = false;
   }
   on_planes_changed();
-  view_->render();
+  view_->request_render();
 }
 
 void MainWindow::on_planes_changed() {
@@ -279,7 +287,7 @@ void MainWindow::on_planes_changed() {
     gizmo_->show(planes[session_->active_plane], session_->bounds());
   else
     gizmo_->hide();
-  view_->render();
+  view_->request_render();
 }
 
 void MainWindow::on_strokes_changed() {
@@ -301,7 +309,7 @@ void MainWindow::on_strokes_changed() {
   }
   const Camera cam = view_->camera();
   actors_->set_strokes(curves, style_, normalize(cam.focal_point - cam.position));
-  view_->render();
+  view_->request_render();
 }
 
 void MainWindow::on_picked(double x, double y, ToolMode mode) {

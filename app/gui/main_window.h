@@ -22,6 +22,7 @@ class StrokeTool;
 class StrokesPanel;
 class PlanePanel;
 class PlaneGizmo;
+class TabletInput;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -36,6 +37,8 @@ class MainWindow : public QMainWindow {
   StrokeTool& stroke_tool() { return *stroke_tool_; }
   StrokesPanel& strokes_panel() { return *strokes_panel_; }
   PlanePanel& plane_panel() { return *plane_panel_; }
+  /// Where pen input comes from (the Input menu): Qt tablet events, a raw HID tablet, replays.
+  TabletInput& tablet_input() { return *tablet_input_; }
 
   void set_mode(ToolMode mode);
   void set_stroke_style(StrokeStyle style);
@@ -65,6 +68,7 @@ class MainWindow : public QMainWindow {
   StrokesPanel* strokes_panel_;
   PlanePanel* plane_panel_;
   std::unique_ptr<PlaneGizmo> gizmo_;
+  TabletInput* tablet_input_;
   StrokeStyle style_ = StrokeStyle::tube;
   QActionGroup* modes_ = nullptr;
   QComboBox* placement_ = nullptr;

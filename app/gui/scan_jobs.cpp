@@ -54,6 +54,7 @@ void ScanJobs::start_next() {
             ScanJobResult result = watcher_->result();
             watcher_->deleteLater();
             watcher_ = nullptr;
+            status_bar_->clearMessage();
             done(std::move(result));
             start_next();
           });

@@ -4,6 +4,7 @@
 #include <vtkRenderer.h>
 #include <QMouseEvent>
 #include <QTabletEvent>
+#include <QTimer>
 #include <QWheelEvent>
 
 #include <cmath>
@@ -25,7 +26,20 @@ SketchView::SketchView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
 SketchView::~SketchView() = default;
 
 void SketchView::render() {
+  QElapsedTimer timer;
+  timer.start();
+  render_pending_ = false;
   window_->Render();
+  if (render_ms_.size() >= 1000) render_ms_.erase(render_ms_.begin());
+  render_ms_.push_back(timer.nsecsElapsed() * 1e-6);
+}
+
+void SketchView::request_render() {
+  if (render_pending_) return;
+  render_pending_ = true;
+  QTimer::singleShot(0, this, [this] {
+    if (render_pending_) render();
+  });
 }
 
 Camera SketchView::camera() const {
@@ -91,7 +105,7 @@ bool SketchView::handle_mouse(QEvent* event) {
   if (event->type() == QEvent::Wheel) {
     const auto* w = static_cast<QWheelEvent*>(event);
     controller_->zoom(std::pow(1.1, w->angleDelta().y() / 120.0));
-    render();
+    request_render();
     emit camera_moved();
     return true;
   }
@@ -136,12 +150,12 @@ bool SketchView::handle_mouse(QEvent* event) {
     switch (drag_) {
       case Drag::rotate:
         controller_->rotate(d.x(), -d.y());
-        render();
+        request_render();
         emit camera_moved();
         break;
       case Drag::pan:
         controller_->pan(d.x(), -d.y(), height() * dpr);
-        render();
+        request_render();
         emit camera_moved();
         break;
       case Drag::draw: {

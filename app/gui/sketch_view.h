@@ -12,6 +12,7 @@
 #include <QElapsedTimer>
 
 #include <memory>
+#include <vector>
 
 #include "camera_controller.h"
 #include "sketch/camera.h"
@@ -46,7 +47,13 @@ class SketchView : public QVTKOpenGLNativeWidget {
   double pressure_gamma() const { return pressure_gamma_; }
   bool drawing() const { return stroke_active_; }
 
+  /// Renders now, and records how long it took.
   void render();
+  /// Renders once the event loop is free again: many requests between two frames give one
+  /// frame, so fast pen input never waits for rendering.
+  void request_render();
+  /// Milliseconds each render() took, oldest first (the last 1000).
+  const std::vector<double>& render_times() const { return render_ms_; }
 
  signals:
   void stroke_started(const sketch::PenSample& sample, const sketch::Camera& camera);
@@ -80,6 +87,8 @@ class SketchView : public QVTKOpenGLNativeWidget {
   bool stroke_active_ = false;
   bool tablet_down_ = false;
   QElapsedTimer stroke_clock_;
+  bool render_pending_ = false;
+  std::vector<double> render_ms_;
 };
 
 }  // namespace sketch::gui

@@ -40,7 +40,6 @@ void StrokeTool::begin(const PenSample& sample, const Camera& camera) {
   camera_ = camera;
   samples_.clear();
   latency_ms_.clear();
-  render_ms_.clear();
   projector_ = std::make_unique<StrokeProjector>(session_.scene(), camera_, settings_for(session_));
   add(sample);
 }
@@ -53,9 +52,7 @@ void StrokeTool::add(const PenSample& sample) {
   projector_->add(sample);
   update_preview();
   latency_ms_.push_back(timer.nsecsElapsed() * 1e-6);
-  timer.restart();
-  view_.render();
-  render_ms_.push_back(timer.nsecsElapsed() * 1e-6);
+  view_.request_render();
 }
 
 void StrokeTool::update_preview() {
@@ -85,7 +82,7 @@ void StrokeTool::finish() {
   DrawnStroke drawn = draw_stroke(session_.scene(), std::move(stroke));
   last_stroke_ms_ = timer.nsecsElapsed() * 1e-6;
   if (drawn.projection.hit_count() == 0) {
-    view_.render();
+    view_.request_render();
     emit stroke_missed();
     return;
   }
@@ -96,9 +93,6 @@ void StrokeTool::finish() {
 
 LatencyStats StrokeTool::last_latency() const {
   return stats_of(latency_ms_);
-}
-LatencyStats StrokeTool::last_render_time() const {
-  return stats_of(render_ms_);
 }
 
 LatencyStats stats_of(std::vector<double> v) {

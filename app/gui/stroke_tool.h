@@ -40,8 +40,6 @@ class StrokeTool : public QObject {
   /// Latency from a sample to the updated curve (projection + fit + VTK pipeline update) over
   /// the samples of the last stroke.
   LatencyStats last_latency() const;
-  /// Time to render the view after each sample of the last stroke (measured separately).
-  LatencyStats last_render_time() const;
   /// Milliseconds to project and fit the last finished stroke.
   double last_stroke_ms() const { return last_stroke_ms_; }
 
@@ -59,7 +57,6 @@ class StrokeTool : public QObject {
   Camera camera_;
   std::vector<PenSample> samples_;
   std::vector<double> latency_ms_;
-  std::vector<double> render_ms_;
   double last_stroke_ms_ = 0;
 };
 

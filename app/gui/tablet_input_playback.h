@@ -1,0 +1,54 @@
+// Playing a .hid recording into the view as if drawn: a QTimer on the UI thread delivers each
+// decoded report when its recorded timestamp comes (real time), or as fast as possible (in
+// batches, so the window stays responsive) for tests and quick demos.
+#pragma once
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+#include <functional>
+#include <optional>
+
+#include "sketch/tablet/hid_recording.h"
+#include "sketch/tablet/report_decoder.h"
+
+namespace sketch::gui {
+
+enum class PlaybackSpeed { realtime, fast };
+
+class HidPlayback : public QObject {
+  Q_OBJECT
+ public:
+  /// Parses the descriptor: throws TabletError (HidDescriptorError, NoPenCollectionError).
+  HidPlayback(tablet::HidRecording recording, PlaybackSpeed speed, QObject* parent = nullptr);
+
+  /// Each pen/touch report, in file order, with `time` = seconds since the first event.
+  std::function<void(const tablet::TabletReport&)> on_report;
+
+  void start();
+  void stop();  ///< no more reports; does not emit finished()
+  bool running() const { return running_; }
+
+  const tablet::PenFieldMap& map() const { return decoder_.map(); }
+  const tablet::HidRecording& recording() const { return recording_; }
+  std::size_t delivered() const { return next_; }  ///< events played so far
+  std::size_t bad_reports() const { return bad_; }
+
+ signals:
+  /// Every event was played.
+  void finished();
+
+ private:
+  void tick();
+
+  tablet::HidRecording recording_;
+  tablet::ReportDecoder decoder_;
+  PlaybackSpeed speed_;
+  QTimer timer_;
+  QElapsedTimer clock_;
+  std::size_t next_ = 0, bad_ = 0;
+  bool running_ = false;
+};
+
+}  // namespace sketch::gui
