@@ -21,9 +21,7 @@ case "$mode" in
     exec bash scripts/run-sample.sh build
     ;;
   test)
-    # Everything, under a virtual X server for the tests that render.
-    xvfb-run -a ctest --test-dir build --output-on-failure -j "$jobs" --timeout 900
-    # libsketch's own tests again with AddressSanitizer and UndefinedBehaviorSanitizer.
+    # libsketch's own tests with AddressSanitizer and UndefinedBehaviorSanitizer.
     cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKETCH_SANITIZE=ON \
       -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF -DSKETCH_BUILD_BENCH=OFF
     cmake --build build-asan -j "$jobs"
@@ -34,5 +32,9 @@ case "$mode" in
       -DSKETCH_BUILD_BENCH=OFF
     cmake --build build-fuzz -j "$jobs"
     ctest --test-dir build-fuzz --output-on-failure -L fuzz
+    # The ParaView plugin: its own build against ParaView's VTK, pvbatch tests serial and MPI.
+    SKETCH_CLI="$PWD/build/app/sketch3d-cli" bash scripts/paraview-test.sh
+    # Everything else, last so its summary closes the run; the app tests need an X server.
+    xvfb-run -a ctest --test-dir build --output-on-failure -j "$jobs" --timeout 900
     ;;
 esac

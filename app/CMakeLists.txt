@@ -60,10 +60,18 @@ add_library(sketch_gui STATIC
   gui/sketch_view.cpp
   gui/stroke_tool.cpp
   gui/strokes_panel.cpp
+  gui/input_settings_dialog.cpp
+  gui/tablet_input.cpp
+  gui/tablet_input_access.cpp
+  gui/tablet_input_link.cpp
+  gui/tablet_input_menu.cpp
+  gui/tablet_input_pen.cpp
+  gui/tablet_input_playback.cpp
+  gui/tablet_input_recorder.cpp
 )
 set_target_properties(sketch_gui PROPERTIES AUTOMOC ON)
 target_include_directories(sketch_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
-target_link_libraries(sketch_gui PUBLIC sketch_vtk Qt5::Widgets Qt5::Concurrent
+target_link_libraries(sketch_gui PUBLIC sketch_vtk sketch_hidapi Qt5::Widgets Qt5::Concurrent
   VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle
   VTK::InteractionWidgets VTK::FiltersCore VTK::FiltersModeling VTK::FiltersSources)
 vtk_module_autoinit(TARGETS sketch_gui MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle

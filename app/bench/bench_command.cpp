@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <time.h>
+
 #include "bench/bench_results.h"
 #include "bench/engine.h"
 #include "bench/ray_sets.h"
@@ -27,6 +29,31 @@ using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
+
+/// CPU time of this thread or of the whole process, in ms. On a machine shared with other jobs
+/// a descheduled process loses wall time but not CPU time, so single-threaded work is timed by
+/// CPU time (cache interference from the other jobs remains).
+double cpu_ms(clockid_t clock) {
+  timespec ts{};
+  clock_gettime(clock, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+/// Wall time for parallel work, CPU time of the calling thread (or process) otherwise.
+class Stopwatch {
+ public:
+  Stopwatch(bool wall, clockid_t clock) : wall_(wall), clock_(clock) {
+    start_wall_ = Clock::now();
+    start_cpu_ = cpu_ms(clock_);
+  }
+  double ms() const { return wall_ ? ms_since(start_wall_) : cpu_ms(clock_) - start_cpu_; }
+
+ private:
+  bool wall_;
+  clockid_t clock_;
+  Clock::time_point start_wall_;
+  double start_cpu_;
+};
 
 std::vector<std::string> split_list(const std::string& s) {
   std::vector<std::string> out;
@@ -62,7 +89,8 @@ void cast_parallel(const Engine& engine, std::span<const Ray> rays, std::span<Ca
     const std::size_t e = std::min(rays.size(), b + chunk);
     pool.emplace_back([&, b, e] { engine.cast(rays.subspan(b, e - b), out.subspan(b, e - b)); });
   }
-  for (auto& th : pool) th.join();
+  for (auto& th : pool)
+    th.join();
 }
 
 /// Median time to project one stroke end to end: display points -> rays -> hits.
@@ -73,7 +101,8 @@ double stroke_ms(const Engine& engine, const std::vector<Stroke>& strokes) {
   for (const Stroke& s : strokes) {
     const auto start = Clock::now();
     rays.clear();
-    for (const auto& p : s.points) rays.push_back(s.camera.ray(p[0], p[1]).to_float());
+    for (const auto& p : s.points)
+      rays.push_back(s.camera.ray(p[0], p[1]).to_float());
     engine.cast(rays, std::span(out).first(rays.size()));
     times.push_back(ms_since(start));
   }
@@ -87,10 +116,10 @@ namespace sketch::cli {
 
 int run_bench(const std::vector<std::string>& argv) {
   using namespace sketch::bench;
-  const Arguments args(argv,
-                            {"mesh", "rays", "kind", "count", "engines", "threads",
-                             "build-threads", "reps", "edge-rays"},
-                            {"json"});
+  const Arguments args(
+      argv,
+      {"mesh", "rays", "kind", "count", "engines", "threads", "build-threads", "reps", "edge-rays"},
+      {"json"});
   const std::string mesh_path = args.required("mesh");
   const int threads = parse_positive(args, "threads", 1);
   const int build_threads = parse_positive(args, "build-threads", threads);
@@ -111,10 +140,11 @@ int run_bench(const std::vector<std::string>& argv) {
       const auto known = known_engines();
       const bool is_known = std::find(known.begin(), known.end(), n) != known.end();
       std::string have;
-      for (const auto& a : report.available) have += " " + a;
+      for (const auto& a : report.available)
+        have += " " + a;
       throw UsageError("engine '" + n + "' " +
-                            (is_known ? "was not compiled into this build" : "is unknown") +
-                            "; this build has:" + have);
+                       (is_known ? "was not compiled into this build" : "is unknown") +
+                       "; this build has:" + have);
     }
     engines.push_back(std::move(e));
   }
@@ -124,7 +154,8 @@ int run_bench(const std::vector<std::string>& argv) {
   RaySet set;
   if (const auto path = args.value("rays")) {
     report.kind = "file";
-    for (const RayD& r : read_rays_file(*path)) set.rays.push_back(r.to_float());
+    for (const RayD& r : read_rays_file(*path))
+      set.rays.push_back(r.to_float());
   } else {
     RayKind kind;
     try {
@@ -140,8 +171,8 @@ int run_bench(const std::vector<std::string>& argv) {
 
   report.mesh = mesh_path;
   report.triangles = mesh.triangle_count();
-  report.mesh_bytes = mesh.positions.size() * sizeof(Vec3f) +
-                      mesh.triangles.size() * sizeof(mesh.triangles[0]);
+  report.mesh_bytes =
+      mesh.positions.size() * sizeof(Vec3f) + mesh.triangles.size() * sizeof(mesh.triangles[0]);
   report.rays = set.rays.size();
   report.threads = threads;
   report.build_threads = build_threads;
@@ -158,14 +189,14 @@ int run_bench(const std::vector<std::string>& argv) {
       Engine& engine = *engines[i];
       EngineResult& r = report.engines[i];
       r.name = names[i];
-      if (!json) std::cerr << "bench: repetition " << rep + 1 << "/" << reps << ": " << r.name
-                           << "\n";
-      auto start = Clock::now();
+      if (!json)
+        std::cerr << "bench: repetition " << rep + 1 << "/" << reps << ": " << r.name << "\n";
+      const Stopwatch build_watch(build_threads > 1, CLOCK_PROCESS_CPUTIME_ID);
       engine.build(mesh, build_threads);
-      r.build_ms_runs.push_back(ms_since(start));
-      start = Clock::now();
+      r.build_ms_runs.push_back(build_watch.ms());
+      const Stopwatch cast_watch(threads > 1, CLOCK_THREAD_CPUTIME_ID);
       cast_parallel(engine, set.rays, results, threads);
-      const double ms = ms_since(start);
+      const double ms = cast_watch.ms();
       r.mrays_runs.push_back(ms > 0 ? set.rays.size() / (ms * 1e3) : 0);
       if (!set.strokes.empty()) stroke_runs[i].push_back(stroke_ms(engine, set.strokes));
       if (rep == 0) {

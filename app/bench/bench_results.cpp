@@ -42,8 +42,12 @@ void print_table(const BenchReport& r, std::ostream& out) {
   out << "mesh " << r.mesh << ": " << r.triangles << " triangles; " << r.rays << " " << r.kind
       << " rays; query threads " << r.threads << ", build threads " << r.build_threads << "; "
       << r.repetitions << " repetitions, engines alternating; medians\n";
+  out << "times: " << (r.threads > 1 ? "wall clock" : "CPU time of the casting thread")
+      << " for queries and strokes, "
+      << (r.build_threads > 1 ? "wall clock" : "CPU time of the process") << " for builds\n";
   out << "engines in this build:";
-  for (const auto& a : r.available) out << " " << a;
+  for (const auto& a : r.available)
+    out << " " << a;
   out << "\n\n";
   std::snprintf(line, sizeof line, "%-14s %10s %9s %8s %9s %8s %8s %9s %8s %7s\n", "engine",
                 "build ms", "Mrays/s", "hits", "MB", "B/tri", "speed", "build", "stroke", "edge");
@@ -53,9 +57,9 @@ void print_table(const BenchReport& r, std::ostream& out) {
   out << line;
   for (const EngineResult& e : r.engines) {
     const double per_tri = r.triangles ? double(e.bytes) / r.triangles : 0;
-    const std::string speed =
-        embree && embree->mrays_per_s > 0 ? number(e.mrays_per_s / embree->mrays_per_s, "%.2fx")
-                                          : "-";
+    const std::string speed = embree && embree->mrays_per_s > 0
+                                  ? number(e.mrays_per_s / embree->mrays_per_s, "%.2fx")
+                                  : "-";
     const std::string build =
         embree && embree->build_ms > 0 ? number(e.build_ms / embree->build_ms, "%.2fx") : "-";
     std::snprintf(line, sizeof line, "%-14s %10.1f %9.3f %8zu %9s %8s %8s %9s %8s %7zu\n",
@@ -84,8 +88,11 @@ void print_json(const BenchReport& r, std::ostream& out) {
   out << "{\"mesh\": " << json_string(r.mesh) << ", \"triangles\": " << r.triangles
       << ", \"mesh_bytes\": " << r.mesh_bytes << ", \"rays\": " << r.rays
       << ", \"kind\": " << json_string(r.kind) << ", \"threads\": " << r.threads
-      << ", \"build_threads\": " << r.build_threads << ", \"repetitions\": " << r.repetitions
-      << ", \"edge_rays\": " << r.edge_rays << ", \"available\": [";
+      << ", \"build_threads\": " << r.build_threads
+      << ", \"query_clock\": " << (r.threads > 1 ? "\"wall\"" : "\"thread_cpu\"")
+      << ", \"build_clock\": " << (r.build_threads > 1 ? "\"wall\"" : "\"process_cpu\"")
+      << ", \"repetitions\": " << r.repetitions << ", \"edge_rays\": " << r.edge_rays
+      << ", \"available\": [";
   for (std::size_t i = 0; i < r.available.size(); ++i)
     out << (i ? ", " : "") << json_string(r.available[i]);
   out << "], \"engines\": [";
@@ -94,9 +101,10 @@ void print_json(const BenchReport& r, std::ostream& out) {
     const bool ratio = embree && embree->mrays_per_s > 0;
     const bool build_ratio = embree && embree->build_ms > 0;
     out << (i ? ", " : "") << "{\"name\": " << json_string(e.name)
-        << ", \"build_ms\": " << number(e.build_ms) << ", \"mrays_per_s\": "
-        << number(e.mrays_per_s) << ", \"hits\": " << e.hits << ", \"bytes\": "
-        << (e.bytes ? std::to_string(e.bytes) : "null") << ", \"ratio_to_embree\": "
+        << ", \"build_ms\": " << number(e.build_ms)
+        << ", \"mrays_per_s\": " << number(e.mrays_per_s) << ", \"hits\": " << e.hits
+        << ", \"bytes\": " << (e.bytes ? std::to_string(e.bytes) : "null")
+        << ", \"ratio_to_embree\": "
         << (ratio ? number(e.mrays_per_s / embree->mrays_per_s) : "null")
         << ", \"build_ratio_to_embree\": "
         << (build_ratio ? number(e.build_ms / embree->build_ms) : "null")

@@ -11,12 +11,12 @@ namespace sketch::bench {
 
 struct EngineResult {
   std::string name;
-  double build_ms = 0;       ///< median over repetitions
-  double mrays_per_s = 0;    ///< median over repetitions
-  double stroke_ms = -1;     ///< median time to project one 1000-sample stroke (stroke kind)
+  double build_ms = 0;     ///< median over repetitions
+  double mrays_per_s = 0;  ///< median over repetitions
+  double stroke_ms = -1;   ///< median time to project one 1000-sample stroke (stroke kind)
   std::size_t hits = 0;
-  std::size_t bytes = 0;     ///< 0 when the library cannot tell
-  std::size_t disagreements = 0;       ///< rays whose hit/miss differs from the first engine
+  std::size_t bytes = 0;                 ///< 0 when the library cannot tell
+  std::size_t disagreements = 0;         ///< rays whose hit/miss differs from the first engine
   std::size_t triangle_differences = 0;  ///< both hit, different triangle
   std::size_t edge_false_misses = 0;
   std::vector<double> build_ms_runs, mrays_runs;

@@ -88,6 +88,8 @@ class CgalEngine final : public Engine {
 
 }  // namespace
 
-std::unique_ptr<Engine> make_cgal_engine() { return std::make_unique<CgalEngine>(); }
+std::unique_ptr<Engine> make_cgal_engine() {
+  return std::make_unique<CgalEngine>();
+}
 
 }  // namespace sketch::bench

@@ -28,19 +28,20 @@ class EmbreeEngine final : public Engine {
     scene_ = rtcNewScene(device_);
     if (robust_) rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST);
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-        mesh.positions.size()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                          RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                          mesh.positions.size()));
     for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
       v[3 * i] = mesh.positions[i].x;
       v[3 * i + 1] = mesh.positions[i].y;
       v[3 * i + 2] = mesh.positions[i].z;
     }
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-        geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-        mesh.triangles.size()));
+    auto* idx = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), mesh.triangles.size()));
     for (std::size_t k = 0; k < mesh.triangles.size(); ++k)
-      for (int j = 0; j < 3; ++j) idx[3 * k + j] = mesh.triangles[k][j];
+      for (int j = 0; j < 3; ++j)
+        idx[3 * k + j] = mesh.triangles[k][j];
     rtcCommitGeometry(geom);
     buffer_bytes_ = bytes_.load();  // the mesh copy, not the structure
     rtcAttachGeometry(scene_, geom);

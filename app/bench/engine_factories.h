@@ -8,8 +8,10 @@
 
 namespace sketch::bench {
 
-/// `plain`: MeshBvh::closest_hit per ray; otherwise a StrokeCaster over the rays in order.
-std::unique_ptr<Engine> make_sketch_engine(bool plain);
+/// stroke: a StrokeCaster over the rays in order; plain: MeshBvh::closest_hit per ray;
+/// packets: MeshBvh::closest_hits.
+enum class SketchMode { stroke, plain, packets };
+std::unique_ptr<Engine> make_sketch_engine(SketchMode mode);
 std::unique_ptr<Engine> make_embree_engine(bool robust);
 std::unique_ptr<Engine> make_cgal_engine();
 enum class VtkLocator { static_cell, obb_tree };

@@ -105,15 +105,14 @@ void append_grid(const Frame& f, Rng& rng, std::size_t n, std::vector<Ray>& rays
   const int side = 64;
   for (int j = 0; j < side && n > 0; ++j)
     for (int i = 0; i < side && n > 0; ++i, --n)
-      rays.push_back(cam.ray((i + 0.5) * cam.viewport_width / side,
-                             (j + 0.5) * cam.viewport_height / side)
-                         .to_float());
+      rays.push_back(
+          cam.ray((i + 0.5) * cam.viewport_width / side, (j + 0.5) * cam.viewport_height / side)
+              .to_float());
 }
 
 /// Does the line o + t d (t > 0) meet triangle abc, edges included? In double, where the
 /// float inputs are exact and the products nearly so: far finer than float rounding.
-bool hits_exactly(const Vec3d& o, const Vec3d& d, const Vec3d& a, const Vec3d& b,
-                  const Vec3d& c) {
+bool hits_exactly(const Vec3d& o, const Vec3d& d, const Vec3d& a, const Vec3d& b, const Vec3d& c) {
   const double u = dot(d, cross(b - o, c - o));
   const double v = dot(d, cross(c - o, a - o));
   const double w = dot(d, cross(a - o, b - o));
@@ -134,33 +133,39 @@ RayKind parse_ray_kind(const std::string& name) {
 
 const char* ray_kind_name(RayKind kind) {
   switch (kind) {
-    case RayKind::stroke: return "stroke";
-    case RayKind::mixed: return "mixed";
-    case RayKind::random: return "random";
+    case RayKind::stroke:
+      return "stroke";
+    case RayKind::mixed:
+      return "mixed";
+    case RayKind::random:
+      return "random";
   }
   return "?";
 }
 
-RaySet make_ray_set(RayKind kind, const TriangleMesh& mesh, std::size_t count,
-                    std::uint64_t seed) {
+RaySet make_ray_set(RayKind kind, const TriangleMesh& mesh, std::size_t count, std::uint64_t seed) {
   RaySet set;
   if (mesh.triangle_count() == 0 || count == 0) return set;
   Rng rng(seed);
   const Frame f = frame_of(mesh);
   const BBox box = mesh.bounds();
   if (kind == RayKind::random) {
-    for (std::size_t i = 0; i < count; ++i) set.rays.push_back(random_ray(f, box, rng));
+    for (std::size_t i = 0; i < count; ++i)
+      set.rays.push_back(random_ray(f, box, rng));
   } else if (kind == RayKind::mixed) {
     const std::size_t grids = count / 2;
-    while (set.rays.size() < grids) append_grid(f, rng, grids - set.rays.size(), set.rays);
-    while (set.rays.size() < count) set.rays.push_back(random_ray(f, box, rng));
+    while (set.rays.size() < grids)
+      append_grid(f, rng, grids - set.rays.size(), set.rays);
+    while (set.rays.size() < count)
+      set.rays.push_back(random_ray(f, box, rng));
   } else {
     const MeshBvh bvh(mesh);  // only to keep the strokes over the mesh
     const std::size_t strokes = (count + kStrokeSamples - 1) / kStrokeSamples;
     for (std::size_t i = 0; i < strokes; ++i) {
       set.strokes.push_back(random_stroke(mesh, bvh, f, rng));
       const Stroke& s = set.strokes.back();
-      for (const auto& p : s.points) set.rays.push_back(s.camera.ray(p[0], p[1]).to_float());
+      for (const auto& p : s.points)
+        set.rays.push_back(s.camera.ray(p[0], p[1]).to_float());
     }
   }
   return set;

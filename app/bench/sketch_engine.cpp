@@ -1,10 +1,9 @@
-// libsketch adapter: MeshBvh (8-wide BVH collapsed from the binned SAH tree). The default engine
-// casts the rays in order through a StrokeCaster, which traces runs of rays from one origin as
-// packets; the "plain" engine calls MeshBvh::closest_hit per ray. Both give the same answers.
+// libsketch adapter: MeshBvh (8-wide BVH collapsed from the binned SAH tree). Three ways to cast,
+// all with the same answers: "sketch" through a StrokeCaster (each ray starts from the previous
+// ray's hit leaf), "sketch-plain" MeshBvh::closest_hit per ray, "sketch-packets"
+// MeshBvh::closest_hits (runs of rays from one origin traced as packets of eight).
 #include <algorithm>
-#include <cstdlib>
 #include <optional>
-#include <string>
 
 #include "bench/engine_factories.h"
 #include "sketch/mesh_bvh.h"
@@ -15,15 +14,12 @@ namespace {
 
 class SketchEngine final : public Engine {
  public:
-  explicit SketchEngine(bool plain) : plain_(plain) {}
+  explicit SketchEngine(SketchMode mode) : mode_(mode) {}
 
   void build(const TriangleMesh& mesh, int threads) override {
     release();
     MeshBvh::Options options;
     options.build_threads = threads;
-    if (const char* v = std::getenv("SKETCH_TC")) options.sah.traversal_cost = std::stof(v);
-    if (const char* v = std::getenv("SKETCH_IC")) options.sah.intersection_cost = std::stof(v);
-    if (const char* v = std::getenv("SKETCH_LEAF")) options.sah.max_leaf_size = std::stoi(v);
     bvh_.emplace(mesh, options);
   }
 
@@ -33,17 +29,24 @@ class SketchEngine final : public Engine {
       r.t = h ? h->t : -1.0f;
       r.triangle = h ? h->triangle : 0;
     };
-    if (plain_) {
-      for (std::size_t i = 0; i < rays.size(); ++i) put(bvh_->closest_hit(rays[i]), out[i]);
+    if (mode_ == SketchMode::plain) {
+      for (std::size_t i = 0; i < rays.size(); ++i)
+        put(bvh_->closest_hit(rays[i]), out[i]);
       return;
     }
-    // In blocks, so the hits buffer stays small.
-    const StrokeCaster caster(*bvh_);
+    if (mode_ == SketchMode::stroke) {
+      StrokeCaster caster(*bvh_);
+      for (std::size_t i = 0; i < rays.size(); ++i)
+        put(caster.cast(rays[i]), out[i]);
+      return;
+    }
+    // Packets, in blocks so the hits buffer stays small.
     std::optional<MeshHit> hits[1024];
     for (std::size_t b = 0; b < rays.size(); b += 1024) {
       const std::size_t n = std::min<std::size_t>(1024, rays.size() - b);
-      caster.cast(rays.subspan(b, n), std::span(hits, n));
-      for (std::size_t i = 0; i < n; ++i) put(hits[i], out[b + i]);
+      bvh_->closest_hits(rays.subspan(b, n), std::span(hits, n));
+      for (std::size_t i = 0; i < n; ++i)
+        put(hits[i], out[b + i]);
     }
   }
 
@@ -51,14 +54,14 @@ class SketchEngine final : public Engine {
   void release() override { bvh_.reset(); }
 
  private:
-  bool plain_;
+  SketchMode mode_;
   std::optional<MeshBvh> bvh_;
 };
 
 }  // namespace
 
-std::unique_ptr<Engine> make_sketch_engine(bool plain) {
-  return std::make_unique<SketchEngine>(plain);
+std::unique_ptr<Engine> make_sketch_engine(SketchMode mode) {
+  return std::make_unique<SketchEngine>(mode);
 }
 
 }  // namespace sketch::bench

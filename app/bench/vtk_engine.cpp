@@ -57,8 +57,7 @@ class VtkEngine final : public Engine {
       double t = 0, x[3], pcoords[3];
       int sub = 0;
       vtkIdType cell_id = -1;
-      const int hit =
-          locator_->IntersectWithLine(p1, p2, 0.0, t, x, pcoords, sub, cell_id, cell);
+      const int hit = locator_->IntersectWithLine(p1, p2, 0.0, t, x, pcoords, sub, cell_id, cell);
       CastResult& r = out[i];
       r.hit = hit != 0 && cell_id >= 0;
       r.t = r.hit ? static_cast<float>(t * scale) : -1.0f;

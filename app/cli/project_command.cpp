@@ -16,48 +16,18 @@
 #include "sketch/content_hash.h"
 #include "sketch/document.h"
 #include "sketch/exports.h"
+#include "sketch/stroke_csv.h"
 
 namespace sketch::cli {
 namespace {
 
-std::string trimmed(std::string s) {
-  while (!s.empty() && (s.back() == '\r' || s.back() == ' ' || s.back() == '\t'))
-    s.pop_back();
-  std::size_t i = 0;
-  while (i < s.size() && (s[i] == ' ' || s[i] == '\t'))
-    ++i;
-  return s.substr(i);
-}
-
-/// CSV with the header x,y,pressure,time; display coordinates.
-std::vector<PenSample> read_stroke_csv(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw UsageError(path + ": cannot read the stroke file");
-  std::string line;
-  if (!std::getline(in, line) || trimmed(line) != "x,y,pressure,time")
-    throw UsageError(path + ":1: the header must be 'x,y,pressure,time'");
+/// The stroke file (display coordinates; see sketch/stroke_csv.h), which must hold samples.
+std::vector<PenSample> read_stroke(const std::string& path) {
   std::vector<PenSample> samples;
-  for (int number = 2; std::getline(in, line); ++number) {
-    line = trimmed(line);
-    if (line.empty()) continue;
-    std::istringstream s(line);
-    double v[4];
-    char comma;
-    bool ok = true;
-    for (int i = 0; i < 4 && ok; ++i) {
-      ok = static_cast<bool>(s >> v[i]) && std::isfinite(v[i]);
-      if (ok && i < 3) ok = static_cast<bool>(s >> comma) && comma == ',';
-    }
-    std::string rest;
-    if (!ok || (s >> rest))
-      throw UsageError(path + ":" + std::to_string(number) +
-                       ": expected four finite numbers 'x,y,pressure,time', got '" + line + "'");
-    PenSample p;
-    p.x = v[0];
-    p.y = v[1];
-    p.pressure = v[2];
-    p.time = v[3];
-    samples.push_back(p);
+  try {
+    samples = read_stroke_csv_file(path);
+  } catch (const StrokeFileError& e) {
+    throw UsageError(e.what());
   }
   if (samples.empty()) throw UsageError(path + ": the stroke has no samples");
   return samples;
@@ -136,7 +106,7 @@ int run_project(const std::vector<std::string>& argv) {
   }
   if (auto t = args.value("tolerance-px"))
     stroke.settings.tolerance_px = parse_positive("tolerance-px", *t);
-  stroke.samples = read_stroke_csv(args.required("stroke"));
+  stroke.samples = read_stroke(args.required("stroke"));
   const auto mesh_paths = args.values("mesh");
   const auto plane_texts = args.values("plane");
   if (mesh_paths.empty() && plane_texts.empty())

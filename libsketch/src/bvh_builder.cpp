@@ -1,5 +1,7 @@
 #include "sketch/bvh_builder.h"
 
+#include "prim_ref.h"
+
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
@@ -12,6 +14,7 @@
 #include <vector>
 
 namespace sketch {
+namespace detail {
 namespace {
 
 // Past this depth every builder switches to object-median splits, which halve the node each
@@ -28,13 +31,7 @@ bool usable_box(const BBox& b) {
   return !b.empty() && is_finite(b.lower) && is_finite(b.upper);
 }
 
-/// A primitive as the builders move it around: its box, centre and index, in one place so that
-/// binning and partitioning read memory in order.
-struct PrimRef {
-  BBox box;
-  Vec3f center;
-  std::uint32_t index;
-};
+}  // namespace
 
 std::vector<PrimRef> make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers) {
   std::vector<PrimRef> refs;
@@ -43,6 +40,8 @@ std::vector<PrimRef> make_refs(std::span<const BBox> boxes, std::span<const Vec3
     if (usable_box(boxes[i]) && is_finite(centers[i])) refs.push_back({boxes[i], centers[i], i});
   return refs;
 }
+
+namespace {
 
 struct Bounds {
   BBox box, centroids;
@@ -68,7 +67,8 @@ void for_chunks(std::uint32_t begin, std::uint32_t end, bool parallel, Body&& bo
   if (parallel)
     tbb::parallel_for(0, kScanChunks, run);
   else
-    for (int c = 0; c < kScanChunks; ++c) run(c);
+    for (int c = 0; c < kScanChunks; ++c)
+      run(c);
 }
 
 /// Where a node is split: the plane index after which primitives go left, or a leaf/median.
@@ -86,12 +86,12 @@ class Builder {
 
   /// Builds the subtree over refs_[begin, end) whose root is out[root]; its other nodes are
   /// appended to `out` depth first (left subtree, then right), as a serial stack build would.
-  void build(std::vector<BvhNode>& out, std::uint32_t root, std::uint32_t begin,
-             std::uint32_t end, std::size_t depth) {
+  void build(std::vector<BvhNode>& out, std::uint32_t root, std::uint32_t begin, std::uint32_t end,
+             std::size_t depth) {
     const Bounds b = bounds(begin, end);
     out[root].box = b.box;
-    const std::uint32_t mid = decide_(refs_.data(), begin, end, b, depth,
-                                      parallel_ && end - begin >= kParallelScan);
+    const std::uint32_t mid =
+        decide_(refs_.data(), begin, end, b, depth, parallel_ && end - begin >= kParallelScan);
     if (mid <= begin || mid >= end) {
       out[root].first = begin;
       out[root].count = end - begin;
@@ -127,15 +127,18 @@ class Builder {
   Bounds bounds(std::uint32_t begin, std::uint32_t end) const {
     if (end - begin < kParallelScan) {
       Bounds b;
-      for (std::uint32_t i = begin; i < end; ++i) b.grow(refs_[i]);
+      for (std::uint32_t i = begin; i < end; ++i)
+        b.grow(refs_[i]);
       return b;
     }
     std::array<Bounds, kScanChunks> part;
     for_chunks(begin, end, parallel_, [&](std::uint32_t b, std::uint32_t e, int c) {
-      for (std::uint32_t i = b; i < e; ++i) part[c].grow(refs_[i]);
+      for (std::uint32_t i = b; i < e; ++i)
+        part[c].grow(refs_[i]);
     });
     Bounds all;
-    for (const Bounds& p : part) all.grow(p);
+    for (const Bounds& p : part)
+      all.grow(p);
     return all;
   }
 
@@ -147,10 +150,8 @@ class Builder {
 };
 
 template <typename Decide>
-Bvh build_tree(std::span<const BBox> boxes, std::span<const Vec3f> centers, int threads,
-               Decide&& decide) {
+Bvh build_tree(std::vector<PrimRef> refs, int threads, Decide&& decide) {
   Bvh bvh;
-  std::vector<PrimRef> refs = make_refs(boxes, centers);
   if (refs.empty()) return bvh;
   auto run = [&](bool parallel) {
     bvh.nodes.reserve(parallel ? 1 : refs.size());
@@ -168,7 +169,8 @@ Bvh build_tree(std::span<const BBox> boxes, std::span<const Vec3f> centers, int 
   }
   bvh.nodes.shrink_to_fit();
   bvh.primitive_indices.resize(refs.size());
-  for (std::size_t i = 0; i < refs.size(); ++i) bvh.primitive_indices[i] = refs[i].index;
+  for (std::size_t i = 0; i < refs.size(); ++i)
+    bvh.primitive_indices[i] = refs[i].index;
   return bvh;
 }
 
@@ -177,10 +179,9 @@ std::uint32_t median_split(PrimRef* refs, std::uint32_t begin, std::uint32_t end
                            const BBox& centroids) {
   const int axis = max_dimension(centroids.diagonal());
   const std::uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(refs + begin, refs + mid, refs + end,
-                   [&](const PrimRef& a, const PrimRef& b) {
-                     return a.center[axis] < b.center[axis];
-                   });
+  std::nth_element(refs + begin, refs + mid, refs + end, [&](const PrimRef& a, const PrimRef& b) {
+    return a.center[axis] < b.center[axis];
+  });
   return mid;
 }
 
@@ -214,7 +215,8 @@ struct AxisBins {
   Bin bin[3][kMaxBins];
   void reset(int bins) {
     for (auto& axis : bin)
-      for (int k = 0; k < bins; ++k) axis[k].reset();
+      for (int k = 0; k < bins; ++k)
+        axis[k].reset();
   }
 };
 
@@ -224,12 +226,13 @@ int bin_of(float c, float lower, float scale, int bins) {
 
 /// The binned SAH decision for one node (Wald 2007): all three axes binned in one pass.
 std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_leaf, PrimRef* refs,
-                        std::uint32_t begin, std::uint32_t end, const Bounds& b,
-                        std::size_t depth, bool parallel) {
+                        std::uint32_t begin, std::uint32_t end, const Bounds& b, std::size_t depth,
+                        bool parallel) {
   const std::uint32_t n = end - begin;
   if (n <= 1) return end;
   const BBox& cb = b.centroids;
-  if (depth >= kMedianFallbackDepth) return n <= max_leaf ? end : median_split(refs, begin, end, cb);
+  if (depth >= kMedianFallbackDepth)
+    return n <= max_leaf ? end : median_split(refs, begin, end, cb);
 
   float scale[3];
   for (int a = 0; a < 3; ++a) {
@@ -258,7 +261,8 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
     });
     for (const AxisBins& p : part)
       for (int a = 0; a < 3; ++a)
-        for (int k = 0; k < bins; ++k) bin.bin[a][k].grow(p.bin[a][k]);
+        for (int k = 0; k < bins; ++k)
+          bin.bin[a][k].grow(p.bin[a][k]);
   }
 
   // The cheapest of the bins-1 candidate planes on each axis of the centroid bounds.
@@ -305,10 +309,9 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
 
 }  // namespace
 
-Bvh build_median(std::span<const BBox> boxes, std::span<const Vec3f> centers,
-                 const MedianConfig& config) {
+Bvh build_median_refs(std::vector<PrimRef> refs, const MedianConfig& config) {
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
-  return build_tree(boxes, centers, 1,
+  return build_tree(std::move(refs), 1,
                     [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
                         std::size_t, bool) -> std::uint32_t {
                       if (end - begin <= max_leaf) return end;
@@ -316,16 +319,27 @@ Bvh build_median(std::span<const BBox> boxes, std::span<const Vec3f> centers,
                     });
 }
 
-Bvh build_sah(std::span<const BBox> boxes, std::span<const Vec3f> centers,
-              const SahConfig& config) {
+Bvh build_sah_refs(std::vector<PrimRef> refs, const SahConfig& config) {
   const int bins = std::clamp(config.bins, 2, kMaxBins);
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
-  return build_tree(boxes, centers, config.threads,
+  return build_tree(std::move(refs), config.threads,
                     [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
                         std::size_t depth, bool parallel) {
                       return sah_split(config, bins, max_leaf, refs, begin, end, b, depth,
                                        parallel);
                     });
+}
+
+}  // namespace detail
+
+Bvh build_median(std::span<const BBox> boxes, std::span<const Vec3f> centers,
+                 const MedianConfig& config) {
+  return detail::build_median_refs(detail::make_refs(boxes, centers), config);
+}
+
+Bvh build_sah(std::span<const BBox> boxes, std::span<const Vec3f> centers,
+              const SahConfig& config) {
+  return detail::build_sah_refs(detail::make_refs(boxes, centers), config);
 }
 
 }  // namespace sketch

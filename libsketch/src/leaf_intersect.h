@@ -60,10 +60,10 @@ inline unsigned intersect_leaf4(const LeafRay& r, const float* data, std::uint32
   __m128 w = _mm_sub_ps(_mm_mul_ps(px[1], py[0]), _mm_mul_ps(py[1], px[0]));
   const unsigned valid = (1u << lanes) - 1;
   const __m128 zero = _mm_setzero_ps();
-  const unsigned zeros = static_cast<unsigned>(_mm_movemask_ps(_mm_or_ps(
-                             _mm_or_ps(_mm_cmpeq_ps(u, zero), _mm_cmpeq_ps(v, zero)),
-                             _mm_cmpeq_ps(w, zero)))) &
-                         valid;
+  const unsigned zeros =
+      static_cast<unsigned>(_mm_movemask_ps(_mm_or_ps(
+          _mm_or_ps(_mm_cmpeq_ps(u, zero), _mm_cmpeq_ps(v, zero)), _mm_cmpeq_ps(w, zero)))) &
+      valid;
   if (zeros) [[unlikely]] {
     // An edge function rounded to zero: redo those lanes in double, as the scalar test does.
     alignas(16) float ax[4], ay[4], bx[4], by[4], cx[4], cy[4], uu[4], vv[4], ww[4];

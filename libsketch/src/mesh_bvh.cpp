@@ -3,13 +3,15 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <new>
 #include <stdexcept>
 #include <vector>
 
-#include "sketch/triangle.h"
 #include "leaf_intersect.h"
 #include "packet_traversal.h"
+#include "prim_ref.h"
+#include "sketch/triangle.h"
 #include "wide_traversal.h"
 
 namespace sketch {
@@ -22,35 +24,51 @@ void check_cpu() {
 #endif
 }
 
+/// Runs `f` with the build's thread count: serially (1), on every core (0), or in an arena.
+template <typename F>
+void with_threads(int threads, F&& f) {
+  if (threads == 1 || threads <= 0)
+    f();
+  else
+    tbb::task_arena(threads).execute(f);
+}
+
 Bvh build_for(const TriangleMesh& mesh, const MeshBvh::Options& options) {
   check_cpu();
   const std::size_t n = mesh.triangle_count();
-  std::vector<BBox> boxes(n);
-  std::vector<Vec3f> centers(n);
+  // References straight from the mesh; unusable triangles (see triangle_usable) stay out.
+  constexpr std::uint32_t kSkip = ~0u;
+  std::vector<detail::PrimRef> refs(n);
   auto prepare = [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
-      if (!triangle_usable(mesh, k)) continue;  // an empty box keeps it out of the tree
-      boxes[k] = mesh.triangle_bounds(k);
-      centers[k] = boxes[k].center();
+      detail::PrimRef& r = refs[k];
+      if (!triangle_usable(mesh, k)) {
+        r.index = kSkip;
+        continue;
+      }
+      r.box = mesh.triangle_bounds(k);
+      r.center = r.box.center();
+      r.index = static_cast<std::uint32_t>(k);
     }
   };
   const int threads = options.build_threads;
-  auto parallel_prepare = [&] {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 4096),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                        prepare(r.begin(), r.end());
-                      });
-  };
-  if (threads == 1 || n < 65536)
-    prepare(0, n);
-  else if (threads <= 0)
-    parallel_prepare();
-  else
-    tbb::task_arena(threads).execute(parallel_prepare);
-  if (options.builder == BvhBuilder::median) return build_median(boxes, centers, options.median);
+  with_threads(threads, [&] {
+    if (threads == 1 || n < 65536) {
+      prepare(0, n);
+      return;
+    }
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n, 8192),
+        [&](const tbb::blocked_range<std::size_t>& r) { prepare(r.begin(), r.end()); });
+  });
+  refs.erase(std::remove_if(refs.begin(), refs.end(),
+                            [](const detail::PrimRef& r) { return r.index == kSkip; }),
+             refs.end());
+  if (options.builder == BvhBuilder::median)
+    return detail::build_median_refs(std::move(refs), options.median);
   SahConfig sah = options.sah;
   sah.threads = threads;
-  return build_sah(boxes, centers, sah);
+  return detail::build_sah_refs(std::move(refs), sah);
 }
 
 /// The closest hit so far, ordered by (t, triangle id).
@@ -108,7 +126,8 @@ std::vector<float> leaf_vertices(const TriangleMesh& mesh, const WideBvh& wide,
       for (std::uint32_t i = 0; i < count; ++i) {
         const auto& t = mesh.triangles[ids[first + i]];
         for (int j = 0; j < 3; ++j)
-          for (int a = 0; a < 3; ++a) base[(3 * j + a) * count + i] = mesh.positions[t[j]][a];
+          for (int a = 0; a < 3; ++a)
+            base[(3 * j + a) * count + i] = mesh.positions[t[j]][a];
       }
     }
   return out;
@@ -141,12 +160,11 @@ std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray) const {
 }
 
 std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray, std::uint64_t& hint) const {
-  LeafTester leaf{leaf_vertices_.data(), ids_.data(), detail::LeafRay(WatertightRay(ray)), ray,
-                  {}};
+  LeafTester leaf{leaf_vertices_.data(), ids_.data(), detail::LeafRay(WatertightRay(ray)), ray, {}};
   float bound = ray.t_max;
   std::uint64_t skip = 0;
-  if (wide_is_leaf(hint) && std::uint64_t(wide_leaf_first(hint)) + wide_leaf_count(hint) <=
-                                ids_.size()) {
+  if (wide_is_leaf(hint) &&
+      std::uint64_t(wide_leaf_first(hint)) + wide_leaf_count(hint) <= ids_.size()) {
     bound = leaf(hint, bound);
     skip = hint;
   }
@@ -156,14 +174,14 @@ std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray, std::uint64_t& hint)
   return leaf.best.hit;
 }
 
-void MeshBvh::closest_hits(std::span<const Ray> rays,
-                           std::span<std::optional<MeshHit>> out) const {
+void MeshBvh::closest_hits(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) const {
   constexpr int kP = detail::kPacketSize;
   std::size_t i = 0;
   while (i < rays.size()) {
     // The run of rays sharing ray i's origin, at most one packet.
     std::size_t end = i + 1;
-    while (end < rays.size() && end - i < kP && rays[end].origin == rays[i].origin) ++end;
+    while (end < rays.size() && end - i < kP && rays[end].origin == rays[i].origin)
+      ++end;
     const int n = static_cast<int>(end - i);
     if (n == 1) {
       out[i] = closest_hit(rays[i]);
@@ -178,15 +196,14 @@ void MeshBvh::closest_hits(std::span<const Ray> rays,
     float bounds[kP];
     for (int k = 0; k < n; ++k) {
       const Ray& r = rays[i + k];
-      new (&testers[k]) LeafTester{leaf_vertices_.data(), ids_.data(),
-                                   detail::LeafRay(WatertightRay(r)), r, {}};
+      new (&testers[k])
+          LeafTester{leaf_vertices_.data(), ids_.data(), detail::LeafRay(WatertightRay(r)), r, {}};
       new (&wrays[k]) detail::WideRay(r);
       bounds[k] = r.t_max;
     }
-    detail::traverse_wide_packet(wide_, rays.data() + i, wrays, n, bounds,
-                                 [&](int k, std::uint64_t ref, float bound) {
-                                   return testers[k](ref, bound);
-                                 });
+    detail::traverse_wide_packet(
+        wide_, rays.data() + i, wrays, n, bounds,
+        [&](int k, std::uint64_t ref, float bound) { return testers[k](ref, bound); });
     for (int k = 0; k < n; ++k) {
       const Closest& b = testers[k].best;
       out[i + k] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
@@ -204,8 +221,7 @@ bool MeshBvh::any_hit(const Ray& ray) const {
     for (std::uint32_t g = 0; g < count; g += 4) {
       const int lanes = static_cast<int>(count - g < 4 ? count - g : 4);
       detail::LeafHits h;
-      if (detail::intersect_leaf4(lr, base, count, g, lanes, ray.t_min, ray.t_max, h))
-        return true;
+      if (detail::intersect_leaf4(lr, base, count, g, lanes, ray.t_min, ray.t_max, h)) return true;
     }
     return false;
   });

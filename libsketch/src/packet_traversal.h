@@ -40,7 +40,8 @@ void traverse_wide_packet(const WideBvh& bvh, const Ray* rays, const WideRay* wr
     const WideNode& node = bvh.nodes[e.ref];
     unsigned child_rays[kWideArity] = {};
     float child_t[kWideArity];
-    for (float& t : child_t) t = std::numeric_limits<float>::infinity();
+    for (float& t : child_t)
+      t = std::numeric_limits<float>::infinity();
     unsigned any = 0;
     for (unsigned m = e.rays; m; m &= m - 1) {
       const int i = __builtin_ctz(m);
@@ -63,7 +64,8 @@ void traverse_wide_packet(const WideBvh& bvh, const Ray* rays, const WideRay* wr
       }
       order[i] = s;
     }
-    for (int i = 0; i < n; ++i) stack[top++] = {node.child[order[i]], child_rays[order[i]]};
+    for (int i = 0; i < n; ++i)
+      stack[top++] = {node.child[order[i]], child_rays[order[i]]};
   }
 }
 

@@ -30,7 +30,8 @@ struct Collapser {
   std::uint32_t make(std::uint32_t* roots, int count) {
     std::uint32_t open[kWideArity];
     int n = 0;
-    for (int i = 0; i < count; ++i) open[n++] = roots[i];
+    for (int i = 0; i < count; ++i)
+      open[n++] = roots[i];
     while (n < kWideArity) {
       int best = -1;
       float best_area = -1;
@@ -50,7 +51,8 @@ struct Collapser {
     }
     const auto index = static_cast<std::uint32_t>(out.nodes.size());
     out.nodes.emplace_back();
-    for (int s = 0; s < kWideArity; ++s) clear_slot(out.nodes[index], s);
+    for (int s = 0; s < kWideArity; ++s)
+      clear_slot(out.nodes[index], s);
     for (int s = 0; s < n; ++s) {
       const BvhNode& c = bvh.nodes[open[s]];
       set_slot(out.nodes[index], s, c.box);

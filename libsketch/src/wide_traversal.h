@@ -35,8 +35,8 @@ struct WideRay {
 };
 
 /// Bit s set when the ray enters child s's box with t in [t_min, t_max]; t_near[s] is where.
-inline unsigned intersect_children(const WideNode& node, const WideRay& r, float t_min,
-                                   float t_max, float* t_near) {
+inline unsigned intersect_children(const WideNode& node, const WideRay& r, float t_min, float t_max,
+                                   float* t_near) {
 #if defined(__AVX__)
   __m256 tn = _mm256_set1_ps(t_min);
   __m256 tf = _mm256_set1_ps(t_max);
@@ -84,6 +84,14 @@ inline constexpr float kPruneSlack = 1.0f / 65536.0f;
 inline float prune_bound(float best_t, float ray_t_max) {
   const float b = best_t + (best_t < 0 ? -best_t : best_t) * kPruneSlack;
   return b < ray_t_max ? b : ray_t_max;
+}
+
+/// Starts loading a pushed child's node (all four cache lines) while the nearer one is visited.
+inline void prefetch(const WideBvh& bvh, std::uint64_t ref) {
+  if (wide_is_leaf(ref)) return;
+  const char* p = reinterpret_cast<const char*>(bvh.nodes.data() + ref);
+  for (int line = 0; line < 4; ++line)
+    _mm_prefetch(p + 64 * line, _MM_HINT_T0);
 }
 
 /// Closest-hit traversal, near child first. `leaf(ref, bound)` tests a leaf and returns the new
@@ -134,7 +142,10 @@ void traverse_wide_closest(const WideBvh& bvh, const Ray& ray, float bound, std:
         }
         hits[i] = x;
       }
-      for (int i = 0; i < n - 1; ++i) stack[top++] = hits[i];
+      for (int i = 0; i < n - 1; ++i) {
+        stack[top++] = hits[i];
+        prefetch(bvh, hits[i].ref);
+      }
       ref = hits[n - 1].ref;
     }
   }

@@ -6,8 +6,21 @@ target_link_libraries(sketch_app_tests PRIVATE sketch_gui Qt5::Test)
 target_compile_definitions(sketch_app_tests PRIVATE
   SKETCH_APP="$<TARGET_FILE:sketch3d>"
   SKETCH_BASELINES="${CMAKE_CURRENT_SOURCE_DIR}/baselines"
-  SKETCH_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
+  SKETCH_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual"
+  SKETCH_SAMPLE_SCAN="${PROJECT_SOURCE_DIR}/resources/sample/dragon.ply")
 add_dependencies(sketch_app_tests sketch3d)
 add_test(NAME app COMMAND sketch_app_tests)
 set_tests_properties(app PROPERTIES LABELS app TIMEOUT 600
+  ENVIRONMENT "SKETCH3D_NO_DIALOGS=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/data")
+
+# Pen tablets in the app: .hid replays, live (fake) devices, Record input, unplugging.
+add_executable(sketch_tablet_input_tests tablet_input_test.cpp)
+set_target_properties(sketch_tablet_input_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(sketch_tablet_input_tests PRIVATE sketch_gui Qt5::Test)
+target_compile_definitions(sketch_tablet_input_tests PRIVATE
+  SKETCH_APP="$<TARGET_FILE:sketch3d>"
+  SKETCH_HID_DATA="${PROJECT_SOURCE_DIR}/tests/data/hid")
+add_dependencies(sketch_tablet_input_tests sketch3d)
+add_test(NAME app_tablet_input COMMAND sketch_tablet_input_tests)
+set_tests_properties(app_tablet_input PROPERTIES LABELS app TIMEOUT 600
   ENVIRONMENT "SKETCH3D_NO_DIALOGS=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/data")

@@ -17,6 +17,7 @@
 #include "main_window.h"
 #include "replay.h"
 #include "session.h"
+#include "sketch/curve.h"
 #include "sketch/document.h"
 #include "sketch/mesh_bvh.h"
 #include "sketch/off_file.h"
@@ -246,6 +247,42 @@ class AppTest : public QObject {
       for (int x = 0; x < shot.width(); x += 4)
         lit += qRed(shot.pixel(x, y)) > 150 ? 1 : 0;
     QVERIFY2(lit > 200, qPrintable(QString("only %1 bright pixels").arg(lit)));
+  }
+
+  // Draws on the bundled dragon the way a user would and keeps the picture for the README.
+  void drawingOnTheSampleScan() {
+    MainWindow w;
+    w.resize(1100, 720);
+    w.show();
+    QSignalSpy opened(&w.files(), &DocumentFiles::opened);
+    w.files().new_document({QString(SKETCH_SAMPLE_SCAN)}, {}, true);
+    QVERIFY(opened.wait(60000));
+    QTest::qWait(100);
+    w.set_stroke_style(StrokeStyle::tube);
+    const double vw = w.view().camera().viewport_width, vh = w.view().camera().viewport_height;
+    const Color colours[] = {{0.95, 0.35, 0.1}, {0.1, 0.6, 0.95}, {0.2, 0.8, 0.3}};
+    for (int k = 0; k < 3; ++k) {
+      std::vector<PenSample> samples;
+      for (int i = 0; i <= 300; ++i) {
+        const double u = i / 300.0;
+        PenSample p;
+        p.x = vw * (0.28 + 0.45 * u);
+        p.y = vh * (0.38 + 0.12 * k + 0.05 * std::sin(u * 9 + k));
+        p.pressure = 0.35 + 0.65 * std::sin(u * M_PI);
+        p.time = u * 1.5;
+        samples.push_back(p);
+      }
+      w.session().color = colours[k];
+      replay_stroke(w, samples);
+    }
+    QCOMPARE(w.session().document().strokes.size(), std::size_t{3});
+    for (const DrawnStroke& s : w.session().document().strokes)
+      QVERIFY(s.projection.hit_count() > 100);
+    w.strokes_panel().select(std::nullopt);
+    QTest::qWait(50);
+    w.view().render();
+    QDir().mkpath(SKETCH_ACTUAL_DIR);
+    QVERIFY(w.grab().save(QString(SKETCH_ACTUAL_DIR) + "/sketch3d-window.png"));
   }
 
   void renderingMatchesTheBaseline() {

@@ -6,6 +6,7 @@ add_executable(sketch_unit_tests
   off_file_test.cpp
   plane_test.cpp
   triangle_test.cpp
+  wide_bvh_test.cpp
 )
 target_link_libraries(sketch_unit_tests PRIVATE sketch::sketch GTest::gtest_main)
 target_compile_definitions(sketch_unit_tests PRIVATE

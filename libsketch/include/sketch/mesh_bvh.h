@@ -25,12 +25,12 @@ struct MeshHit {
 
 enum class BvhBuilder { sah, median };
 
-/// SAH constants tuned for the 8-wide traversal (docs/performance.md): intersections cost about
-/// half a wide-node visit per triangle, leaves up to 4 triangles.
+/// SAH constants tuned for the 8-wide traversal (docs/performance.md): four triangles are
+/// tested at once, so one costs about a quarter of a node visit; leaves up to 8 triangles.
 inline SahConfig wide_sah_config() {
   SahConfig c;
-  c.intersection_cost = 0.5f;
-  c.max_leaf_size = 4;
+  c.intersection_cost = 0.25f;
+  c.max_leaf_size = 8;
   return c;
 }
 
@@ -83,7 +83,7 @@ class MeshBvh {
   const TriangleMesh* mesh_;
   Options options_;
   WideBvh wide_;
-  std::vector<std::uint32_t> ids_;          ///< triangle id of each leaf slot
+  std::vector<std::uint32_t> ids_;  ///< triangle id of each leaf slot
   /// Vertices in leaf order, each leaf structure-of-arrays (see src/leaf_intersect.h).
   std::vector<float> leaf_vertices_;
   mutable std::once_flag binary_once_;

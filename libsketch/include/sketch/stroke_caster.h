@@ -1,7 +1,8 @@
 // Casting the samples of a pen stroke. Consecutive samples come from one eye and land close
-// together: a whole stroke is traced in packets of eight rays (each node fetched once per
-// packet), and a single sample first tests the leaf where the previous one hit, whose hit then
-// bounds the search. The answers are exactly MeshBvh::closest_hit's.
+// together, so each ray first tests the leaf where the previous one hit, and a hit there bounds
+// the search. The answers are exactly MeshBvh::closest_hit's. (Tracing a stroke's samples as
+// packets, MeshBvh::closest_hits, was measured slower on 1.5 px sample spacing: see
+// docs/performance.md.)
 #pragma once
 
 #include <cstdint>
@@ -19,9 +20,10 @@ class StrokeCaster {
 
   /// bvh.closest_hit(ray), starting from the previous hit.
   std::optional<MeshHit> cast(const Ray& ray) { return bvh_->closest_hit(ray, hint_); }
-  /// bvh.closest_hit of each ray, in order: a stroke's samples, traced as packets.
-  void cast(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) const {
-    bvh_->closest_hits(rays, out);
+  /// cast() of each ray, in order (out.size() >= rays.size()).
+  void cast(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) {
+    for (std::size_t i = 0; i < rays.size(); ++i)
+      out[i] = cast(rays[i]);
   }
   /// Forgets the previous hit (a new stroke far from the last one; never needed for
   /// correctness).

@@ -53,8 +53,8 @@ namespace detail {
 
 /// The body of intersect_watertight, inline for the BVH leaves (the same arithmetic, so the
 /// same answers bit for bit).
-inline bool watertight(const WatertightRay& ray, const Vec3f& v0, const Vec3f& v1,
-                       const Vec3f& v2, float t_min, float t_max, TriangleHit& hit) {
+inline bool watertight(const WatertightRay& ray, const Vec3f& v0, const Vec3f& v1, const Vec3f& v2,
+                       float t_min, float t_max, TriangleHit& hit) {
   // Vertices relative to the ray origin, sheared so the ray runs along +z through (0, 0).
   const float a[3] = {v0.x - ray.origin.x, v0.y - ray.origin.y, v0.z - ray.origin.z};
   const float b[3] = {v1.x - ray.origin.x, v1.y - ray.origin.y, v1.z - ray.origin.z};

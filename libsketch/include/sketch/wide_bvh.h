@@ -27,7 +27,9 @@ static_assert(sizeof(WideNode) == 256, "a wide node is four cache lines");
 
 inline constexpr std::uint64_t kWideLeaf = std::uint64_t(1) << 63;
 
-inline constexpr bool wide_is_leaf(std::uint64_t ref) { return (ref & kWideLeaf) != 0; }
+inline constexpr bool wide_is_leaf(std::uint64_t ref) {
+  return (ref & kWideLeaf) != 0;
+}
 inline constexpr std::uint32_t wide_leaf_first(std::uint64_t ref) {
   return static_cast<std::uint32_t>(ref);
 }

@@ -181,10 +181,10 @@ TEST(CliProject, BadInputExitsTwoWithAClearMessage) {
       {in.project(in.dir.file("o.ply").string()), "--out must end in"},
       {"project --mesh '" + in.mesh + "' --camera '" + in.camera + "' --stroke '" + bad_stroke +
            "' --out '" + out + "'",
-       "bad.csv:2: expected four finite numbers"},
+       "bad.csv:2: expected 4 values, found 3"},
       {"project --mesh '" + in.mesh + "' --camera '" + in.camera + "' --stroke '" + bad_header +
            "' --out '" + out + "'",
-       "header.csv:1: the header must be"},
+       "header.csv:1: the header must name columns x and y"},
       {"project --mesh '" + in.mesh + "' --camera '" + bad_camera + "' --stroke '" + in.stroke +
            "' --out '" + out + "'",
        "cam.json: missing \"focal_point\""},

@@ -1,0 +1,30 @@
+// Internal: the builders' primitive references, and the builders over them (bvh_builder.cpp),
+// so MeshBvh can fill the references straight from the mesh without intermediate box arrays.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sketch/bbox.h"
+#include "sketch/bvh.h"
+#include "sketch/bvh_builder.h"
+
+namespace sketch::detail {
+
+/// A primitive as the builders move it around: its box, centre and index, in one place so that
+/// binning and partitioning read memory in order.
+struct PrimRef {
+  BBox box;
+  Vec3f center;
+  std::uint32_t index;
+};
+
+/// References for the primitives with finite, non-empty boxes and finite centres, in order.
+std::vector<PrimRef> make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers);
+
+/// build_sah / build_median over references (in index order, usable ones only).
+Bvh build_sah_refs(std::vector<PrimRef> refs, const SahConfig& config);
+Bvh build_median_refs(std::vector<PrimRef> refs, const MedianConfig& config);
+
+}  // namespace sketch::detail

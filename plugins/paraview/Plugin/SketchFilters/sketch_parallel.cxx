@@ -1,0 +1,87 @@
+#include "sketch_parallel.h"
+
+#include <vtkMultiProcessController.h>
+
+#include <algorithm>
+#include <array>
+#include <map>
+
+namespace sketchpv {
+
+vtkMultiProcessController* parallel_controller() {
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  return c && c->GetNumberOfProcesses() > 1 ? c : nullptr;
+}
+
+std::int64_t exclusive_offset(vtkMultiProcessController* controller, std::int64_t count) {
+  if (!controller) return 0;
+  const int n = controller->GetNumberOfProcesses();
+  std::vector<vtkIdType> counts(static_cast<std::size_t>(n));
+  const vtkIdType mine = count;
+  controller->AllGather(&mine, counts.data(), 1);
+  std::int64_t offset = 0;
+  for (int r = 0; r < controller->GetLocalProcessId(); ++r)
+    offset += counts[static_cast<std::size_t>(r)];
+  return offset;
+}
+
+int first_rank_with(vtkMultiProcessController* controller, bool has) {
+  if (!controller) return has ? 0 : -1;
+  const int n = controller->GetNumberOfProcesses();
+  std::vector<int> all(static_cast<std::size_t>(n));
+  const int mine = has ? 1 : 0;
+  controller->AllGather(&mine, all.data(), 1);
+  for (int r = 0; r < n; ++r)
+    if (all[static_cast<std::size_t>(r)]) return r;
+  return -1;
+}
+
+SurfacePiece gather_triangles(vtkMultiProcessController* controller, const SurfacePiece& local,
+                              const std::vector<std::uint32_t>& chosen) {
+  // Each triangle travels as 10 doubles: its global id (exact below 2^53) and its three
+  // vertices in order (floats, exact as doubles).
+  constexpr int kWidth = 10;
+  std::vector<double> send;
+  send.reserve(chosen.size() * kWidth);
+  for (const std::uint32_t k : chosen) {
+    send.push_back(static_cast<double>(local.global_ids[k]));
+    for (const std::uint32_t v : local.mesh->triangles[k]) {
+      const sketch::Vec3f& p = local.mesh->positions[v];
+      send.insert(send.end(), {p.x, p.y, p.z});
+    }
+  }
+  std::vector<double> all = send;
+  if (controller) {
+    const int n = controller->GetNumberOfProcesses();
+    std::vector<vtkIdType> lengths(static_cast<std::size_t>(n)), offsets(lengths.size());
+    const vtkIdType length = static_cast<vtkIdType>(send.size());
+    controller->AllGather(&length, lengths.data(), 1);
+    vtkIdType total = 0;
+    for (std::size_t r = 0; r < lengths.size(); ++r) {
+      offsets[r] = total;
+      total += lengths[r];
+    }
+    all.assign(static_cast<std::size_t>(total), 0.0);
+    controller->AllGatherV(send.data(), all.data(), length, lengths.data(), offsets.data());
+  }
+  // Sorted by global id, each triangle once (a triangle several ranks hold is the same one).
+  std::map<std::int64_t, std::array<sketch::Vec3f, 3>> triangles;
+  for (std::size_t i = 0; i + kWidth <= all.size(); i += kWidth) {
+    std::array<sketch::Vec3f, 3> v;
+    for (int j = 0; j < 3; ++j)
+      v[static_cast<std::size_t>(j)] = {static_cast<float>(all[i + 1 + 3 * j]),
+                                        static_cast<float>(all[i + 2 + 3 * j]),
+                                        static_cast<float>(all[i + 3 + 3 * j])};
+    triangles.emplace(static_cast<std::int64_t>(all[i]), v);
+  }
+  SurfacePiece out;
+  for (const auto& [id, v] : triangles) {
+    const auto base = static_cast<std::uint32_t>(out.mesh->positions.size());
+    out.mesh->positions.insert(out.mesh->positions.end(), v.begin(), v.end());
+    out.mesh->triangles.push_back({base, base + 1, base + 2});
+    out.global_ids.push_back(id);
+  }
+  return out;
+}
+
+}  // namespace sketchpv

@@ -1,0 +1,293 @@
+#include "sketch_vtk_adapter.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
+#include <vtkDataSet.h>
+#include <vtkDataSetSurfaceFilter.h>
+#include <vtkDoubleArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+#include <stdexcept>
+
+namespace sketchpv {
+namespace {
+
+template <typename Fn>
+void for_each_cell(vtkCellArray* cells, Fn&& fn) {
+  if (!cells) return;
+  auto it = vtk::TakeSmartPointer(cells->NewIterator());
+  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
+    vtkIdType n;
+    const vtkIdType* pts;
+    it->GetCurrentCell(n, pts);
+    fn(n, pts);
+  }
+}
+
+/// Sorts the triangles of `piece` by global id (stable), keeping each triangle's vertex order.
+void sort_by_global_id(SurfacePiece& piece) {
+  std::vector<std::size_t> order(piece.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return piece.global_ids[a] < piece.global_ids[b];
+  });
+  std::vector<std::array<std::uint32_t, 3>> triangles(order.size());
+  std::vector<std::int64_t> ids(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    triangles[i] = piece.mesh->triangles[order[i]];
+    ids[i] = piece.global_ids[order[i]];
+  }
+  piece.mesh->triangles = std::move(triangles);
+  piece.global_ids = std::move(ids);
+}
+
+}  // namespace
+
+vtkPolyData* surface_of(vtkDataObject* input, vtkPolyData* scratch) {
+  if (auto* poly = vtkPolyData::SafeDownCast(input)) return poly;
+  auto* data = vtkDataSet::SafeDownCast(input);
+  if (!data) {
+    if (input) throw std::runtime_error("the surface must be a dataset (merge blocks first)");
+    return nullptr;
+  }
+  vtkNew<vtkDataSetSurfaceFilter> surface;
+  surface->SetInputData(data);
+  surface->Update();
+  scratch->ShallowCopy(surface->GetOutput());
+  return scratch;
+}
+
+SurfacePiece surface_piece(vtkDataObject* input, std::int64_t offset, bool* has_global_ids) {
+  vtkNew<vtkPolyData> scratch;
+  vtkPolyData* poly = surface_of(input, scratch);
+  SurfacePiece piece;
+  if (has_global_ids) *has_global_ids = false;
+  if (!poly || !poly->GetPoints()) return piece;
+  sketch::TriangleMesh& mesh = *piece.mesh;
+  vtkPoints* points = poly->GetPoints();
+  mesh.positions.resize(static_cast<std::size_t>(points->GetNumberOfPoints()));
+  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {
+    double p[3];
+    points->GetPoint(i, p);
+    mesh.positions[static_cast<std::size_t>(i)] = sketch::Vec3f(sketch::Vec3d{p[0], p[1], p[2]});
+  }
+  vtkDataArray* first = poly->GetCellData()->GetArray(kFirstTriangleArray);
+  if (has_global_ids) *has_global_ids = first != nullptr;
+  // vtkPolyData numbers its cells verts, lines, polys, strips.
+  vtkIdType cell = poly->GetNumberOfVerts() + poly->GetNumberOfLines();
+  std::int64_t local = 0;
+  std::vector<std::uint32_t> ids;
+  auto add = [&](vtkIdType n, const vtkIdType* pts, bool strip) {
+    const std::int64_t count = fan_triangles(n);
+    const std::int64_t base =
+        first ? static_cast<std::int64_t>(first->GetTuple1(cell)) : offset + local;
+    if (strip) {
+      for (vtkIdType i = 2; i < n; ++i) {
+        // Alternate the winding so every strip triangle faces the same way.
+        const auto a = static_cast<std::uint32_t>(pts[i - 2]);
+        const auto b = static_cast<std::uint32_t>(pts[i - 1]);
+        const auto c = static_cast<std::uint32_t>(pts[i]);
+        mesh.triangles.push_back(i % 2 == 0 ? std::array{a, b, c} : std::array{b, a, c});
+      }
+    } else if (count > 0) {
+      ids.assign(pts, pts + n);
+      mesh.add_polygon(ids.data(), ids.size());
+    }
+    for (std::int64_t k = 0; k < count; ++k)
+      piece.global_ids.push_back(base + k);
+    local += count;
+    ++cell;
+  };
+  for_each_cell(poly->GetPolys(), [&](vtkIdType n, const vtkIdType* p) { add(n, p, false); });
+  for_each_cell(poly->GetStrips(), [&](vtkIdType n, const vtkIdType* p) { add(n, p, true); });
+  if (first) sort_by_global_id(piece);
+  return piece;
+}
+
+std::vector<sketch::PenSample> samples_from_polyline(vtkDataSet* stroke) {
+  std::vector<sketch::PenSample> samples;
+  if (!stroke || stroke->GetNumberOfPoints() == 0) return samples;
+  std::vector<vtkIdType> order;
+  auto* poly = vtkPolyData::SafeDownCast(stroke);
+  if (poly && poly->GetNumberOfLines() > 0) {
+    bool done = false;
+    for_each_cell(poly->GetLines(), [&](vtkIdType n, const vtkIdType* p) {
+      if (!done) order.assign(p, p + n);
+      done = true;
+    });
+  } else {
+    order.resize(static_cast<std::size_t>(stroke->GetNumberOfPoints()));
+    std::iota(order.begin(), order.end(), vtkIdType{0});
+  }
+  vtkDataArray* pressure = stroke->GetPointData()->GetArray("pressure");
+  vtkDataArray* time = stroke->GetPointData()->GetArray("time");
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    double p[3];
+    stroke->GetPoint(order[i], p);
+    sketch::PenSample s;
+    s.x = p[0];
+    s.y = p[1];
+    s.pressure = pressure ? pressure->GetTuple1(order[i]) : 1.0;
+    s.time = time ? time->GetTuple1(order[i]) : static_cast<double>(i) / 200.0;
+    samples.push_back(s);
+  }
+  return samples;
+}
+
+std::vector<std::vector<sketch::Vec3d>> polylines_of(vtkDataSet* input) {
+  std::vector<std::vector<sketch::Vec3d>> lines;
+  if (!input || input->GetNumberOfPoints() == 0) return lines;
+  auto point = [&](vtkIdType id) {
+    double p[3];
+    input->GetPoint(id, p);
+    return sketch::Vec3d{p[0], p[1], p[2]};
+  };
+  auto* poly = vtkPolyData::SafeDownCast(input);
+  if (poly && poly->GetNumberOfLines() > 0) {
+    for_each_cell(poly->GetLines(), [&](vtkIdType n, const vtkIdType* p) {
+      std::vector<sketch::Vec3d> line;
+      for (vtkIdType i = 0; i < n; ++i)
+        line.push_back(point(p[i]));
+      lines.push_back(std::move(line));
+    });
+  } else {
+    lines.emplace_back();
+    for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+      lines.back().push_back(point(i));
+  }
+  return lines;
+}
+
+void to_global_ids(sketch::ProjectedStroke& projected, const SurfacePiece& piece) {
+  for (auto& h : projected.points)
+    if (h && h->triangle >= 0 && static_cast<std::size_t>(h->triangle) < piece.size())
+      h->triangle = piece.global_ids[static_cast<std::size_t>(h->triangle)];
+}
+
+namespace {
+
+vtkSmartPointer<vtkDoubleArray> doubles(const char* name, int components = 1) {
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  return a;
+}
+vtkSmartPointer<vtkIntArray> ints(const char* name) {
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  return a;
+}
+vtkSmartPointer<vtkIdTypeArray> ids(const char* name) {
+  auto a = vtkSmartPointer<vtkIdTypeArray>::New();
+  a->SetName(name);
+  return a;
+}
+
+}  // namespace
+
+void hits_to_poly_data(const sketch::ProjectedStroke& projected,
+                       const std::vector<sketch::PenSample>& samples, vtkPolyData* out) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> verts;
+  auto sample = ints("sample");
+  auto piece = ints("piece");
+  auto surface = ints("surface");
+  auto triangle = ids("triangle_id");
+  auto bary = doubles("barycentric", 2);
+  auto t = doubles("t");
+  auto normal = doubles("normal", 3);
+  auto pressure = doubles("pressure");
+  std::vector<int> piece_of(projected.points.size(), -1);
+  for (std::size_t k = 0; k < projected.pieces.size(); ++k)
+    for (std::size_t i = projected.pieces[k].first;
+         i <= projected.pieces[k].last && i < piece_of.size(); ++i)
+      piece_of[i] = static_cast<int>(k);
+  for (std::size_t i = 0; i < projected.points.size(); ++i) {
+    const auto& h = projected.points[i];
+    if (!h) continue;
+    const vtkIdType id = points->InsertNextPoint(h->point.x, h->point.y, h->point.z);
+    verts->InsertNextCell(1, &id);
+    sample->InsertNextValue(static_cast<int>(i));
+    piece->InsertNextValue(piece_of[i]);
+    surface->InsertNextValue(h->surface);
+    triangle->InsertNextValue(static_cast<vtkIdType>(h->triangle));
+    bary->InsertNextTuple2(h->b1, h->b2);
+    t->InsertNextValue(h->t);
+    normal->InsertNextTuple3(h->normal.x, h->normal.y, h->normal.z);
+    pressure->InsertNextValue(i < samples.size() ? samples[i].pressure : 1.0);
+  }
+  out->SetPoints(points);
+  out->SetVerts(verts);
+  for (vtkDataArray* a : {static_cast<vtkDataArray*>(sample), static_cast<vtkDataArray*>(piece),
+                          static_cast<vtkDataArray*>(surface), static_cast<vtkDataArray*>(triangle),
+                          static_cast<vtkDataArray*>(bary), static_cast<vtkDataArray*>(t),
+                          static_cast<vtkDataArray*>(normal), static_cast<vtkDataArray*>(pressure)})
+    out->GetPointData()->AddArray(a);
+}
+
+struct CurveBuilder::Arrays {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkSmartPointer<vtkDoubleArray> width = doubles("width");
+  vtkSmartPointer<vtkDoubleArray> pressure = doubles("pressure");
+  vtkSmartPointer<vtkDoubleArray> arc = doubles("arc_length");
+  vtkSmartPointer<vtkIntArray> surface = ints("surface");
+  vtkSmartPointer<vtkIdTypeArray> triangle = ids("triangle_id");
+  vtkSmartPointer<vtkIntArray> piece = ints("piece");
+  vtkSmartPointer<vtkIntArray> stroke = ints("stroke");
+  vtkSmartPointer<vtkIntArray> cell_piece = ints("piece");
+  vtkSmartPointer<vtkIntArray> cell_stroke = ints("stroke");
+};
+
+CurveBuilder::CurveBuilder() : a_(std::make_unique<Arrays>()) {
+  a_->points->SetDataTypeToDouble();
+}
+CurveBuilder::~CurveBuilder() = default;
+
+void CurveBuilder::add(const std::vector<std::vector<sketch::CurvePoint>>& pieces, int stroke) {
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    if (pieces[k].empty()) continue;
+    std::vector<vtkIdType> line;
+    for (const sketch::CurvePoint& p : pieces[k]) {
+      line.push_back(a_->points->InsertNextPoint(p.position.x, p.position.y, p.position.z));
+      a_->width->InsertNextValue(p.width);
+      a_->pressure->InsertNextValue(p.pressure);
+      a_->arc->InsertNextValue(p.arc_length);
+      a_->surface->InsertNextValue(p.surface);
+      a_->triangle->InsertNextValue(static_cast<vtkIdType>(p.triangle));
+      a_->piece->InsertNextValue(static_cast<int>(k));
+      a_->stroke->InsertNextValue(stroke);
+    }
+    a_->lines->InsertNextCell(static_cast<vtkIdType>(line.size()), line.data());
+    a_->cell_piece->InsertNextValue(static_cast<int>(k));
+    a_->cell_stroke->InsertNextValue(stroke);
+  }
+}
+
+void CurveBuilder::finish(vtkPolyData* out) {
+  out->SetPoints(a_->points);
+  out->SetLines(a_->lines);
+  for (vtkDataArray* a :
+       {static_cast<vtkDataArray*>(a_->width), static_cast<vtkDataArray*>(a_->pressure),
+        static_cast<vtkDataArray*>(a_->arc), static_cast<vtkDataArray*>(a_->surface),
+        static_cast<vtkDataArray*>(a_->triangle), static_cast<vtkDataArray*>(a_->piece),
+        static_cast<vtkDataArray*>(a_->stroke)})
+    out->GetPointData()->AddArray(a);
+  out->GetCellData()->AddArray(a_->cell_piece);
+  out->GetCellData()->AddArray(a_->cell_stroke);
+  a_ = std::make_unique<Arrays>();
+  a_->points->SetDataTypeToDouble();
+}
+
+}  // namespace sketchpv

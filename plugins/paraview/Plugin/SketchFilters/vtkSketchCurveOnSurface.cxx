@@ -1,0 +1,225 @@
+#include "vtkSketchCurveOnSurface.h"
+
+#include <vtkDataSet.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkMultiProcessController.h>
+#include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
+#include <vtkStreamingDemandDrivenPipeline.h>
+
+#include <algorithm>
+#include <cmath>
+#include <exception>
+#include <memory>
+
+#include "sketch/curve.h"
+#include "sketch/curve_fitting.h"
+#include "sketch/scene.h"
+#include "sketch/smoothing.h"
+#include "sketch_closest_point.h"
+#include "sketch_parallel.h"
+#include "sketch_vtk_adapter.h"
+
+vtkStandardNewMacro(vtkSketchCurveOnSurface);
+
+using sketch::Vec3d;
+
+namespace {
+
+/// The surface with what the queries need: a scene over one mesh (ray casts) and its BVH
+/// (nearest points).
+struct Queries {
+  std::shared_ptr<const sketch::MeshBvh> bvh;
+  sketch::Scene scene;
+  explicit Queries(const sketchpv::SurfacePiece& piece) {
+    if (piece.size() == 0) return;
+    sketch::MeshBvhOptions options;
+    options.keep_binary_tree = true;  // the nearest-point traversal walks the binary tree
+    bvh = std::make_shared<const sketch::MeshBvh>(*piece.mesh, options);
+    scene.add_mesh(piece.mesh, bvh);
+  }
+};
+
+struct Settings {
+  int mode;
+  Vec3d direction;
+  bool both_ways;
+  double max_distance;
+};
+
+/// Where point `p` lands: triangle is an index into the piece the queries were built on.
+std::optional<sketch::SurfaceHit> land(const Queries& q, const Settings& s, const Vec3d& p) {
+  if (!q.bvh) return std::nullopt;
+  std::optional<sketch::SurfaceHit> hit;
+  if (s.mode == vtkSketchCurveOnSurface::NEAREST) {
+    if (auto n = sketchpv::nearest_point(*q.bvh, p)) {
+      const auto& t = q.bvh->mesh().triangles[n->triangle];
+      const Vec3d a(q.bvh->mesh().positions[t[0]]), b(q.bvh->mesh().positions[t[1]]),
+          c(q.bvh->mesh().positions[t[2]]);
+      Vec3d normal = sketch::normalize(cross(b - a, c - a));
+      if (dot(normal, p - n->point) < 0) normal = -normal;
+      hit = sketch::SurfaceHit{0,        n->triangle, n->b1, n->b2, std::sqrt(n->distance2),
+                               n->point, normal};
+    }
+  } else {
+    const auto filter = sketch::SurfaceFilter::meshes_only();
+    hit = q.scene.intersect({p, s.direction}, filter);
+    if (s.both_ways) {
+      auto back = q.scene.intersect({p, -s.direction}, filter);
+      if (back && (!hit || back->t < hit->t)) hit = back;
+    }
+  }
+  if (hit && s.max_distance > 0 && length(hit->point - p) > s.max_distance) hit.reset();
+  return hit;
+}
+
+}  // namespace
+
+vtkSketchCurveOnSurface::vtkSketchCurveOnSurface() {
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkSketchCurveOnSurface::FillInputPortInformation(int, vtkInformation* info) {
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+  return 1;
+}
+
+int vtkSketchCurveOnSurface::RequestUpdateExtent(vtkInformation*, vtkInformationVector** in,
+                                                 vtkInformationVector*) {
+  // The surface in pieces, the polylines whole on every rank.
+  vtkInformation* info = in[1]->GetInformationObject(0);
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  return 1;
+}
+
+int vtkSketchCurveOnSurface::RequestData(vtkInformation*, vtkInformationVector** in,
+                                         vtkInformationVector* out) {
+  vtkDataObject* surface = vtkDataObject::GetData(in[0], 0);
+  vtkDataSet* curves = vtkDataSet::GetData(in[1], 0);
+  vtkPolyData* curve_out = vtkPolyData::GetData(out, 0);
+  vtkPolyData* hits_out = vtkPolyData::GetData(out, 1);
+  vtkMultiProcessController* controller = sketchpv::parallel_controller();
+
+  const auto lines = sketchpv::polylines_of(curves);
+  std::vector<Vec3d> points;
+  for (const auto& line : lines)
+    points.insert(points.end(), line.begin(), line.end());
+  Settings s{this->Mode,
+             {this->Direction[0], this->Direction[1], this->Direction[2]},
+             this->BothWays != 0,
+             this->MaxDistance};
+  if (s.mode == DIRECTION) {
+    if (!(length(s.direction) > 0)) {
+      vtkErrorMacro("Direction must not be zero");
+      return 0;
+    }
+    s.direction = sketch::normalize(s.direction);
+  }
+
+  bool has_ids = false;
+  sketchpv::SurfacePiece local;
+  try {
+    local = sketchpv::surface_piece(surface, 0, &has_ids);
+  } catch (const std::exception& e) {
+    vtkErrorMacro(<< e.what());
+  }
+  sketchpv::SurfacePiece piece;
+  if (controller) {
+    const std::int64_t offset =
+        sketchpv::exclusive_offset(controller, static_cast<std::int64_t>(local.size()));
+    if (!has_ids)
+      for (std::int64_t& id : local.global_ids)
+        id += offset;
+    std::vector<std::uint32_t> chosen;
+    {
+      const Queries own(local);
+      for (const Vec3d& p : points) {
+        // Both directions' hits are candidates: the nearer one is picked after gathering.
+        if (s.mode == DIRECTION && s.both_ways && own.bvh) {
+          const auto filter = sketch::SurfaceFilter::meshes_only();
+          for (const Vec3d& d : {s.direction, -s.direction})
+            if (auto h = own.scene.intersect({p, d}, filter))
+              chosen.push_back(static_cast<std::uint32_t>(h->triangle));
+        } else if (auto h = land(own, s, p)) {
+          chosen.push_back(static_cast<std::uint32_t>(h->triangle));
+        }
+      }
+    }
+    std::sort(chosen.begin(), chosen.end());
+    chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+    piece = sketchpv::gather_triangles(controller, local, chosen);
+  } else {
+    piece = std::move(local);
+  }
+
+  // Where each point lands, then pieces: runs of landed points within one polyline.
+  const Queries queries(piece);
+  sketch::ProjectedStroke projected;
+  for (const Vec3d& p : points)
+    projected.points.push_back(land(queries, s, p));
+  sketchpv::to_global_ids(projected, piece);
+  if (controller && controller->GetLocalProcessId() != 0) return 1;
+
+  double tolerance = this->Tolerance;
+  if (!(tolerance > 0)) {
+    double b[6] = {0, 0, 0, 0, 0, 0};
+    if (curves && curves->GetNumberOfPoints() > 0) curves->GetBounds(b);
+    const double d = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                               (b[5] - b[4]) * (b[5] - b[4]));
+    tolerance = d > 0 ? d / 1000 : 1e-3;
+  }
+  const double spacing = this->Spacing > 0 ? this->Spacing : 4 * tolerance;
+  std::vector<sketch::PenSample> pressures(points.size());  // pressure 1 everywhere
+  sketchpv::CurveBuilder builder;
+  std::size_t first = 0;
+  for (std::size_t line = 0; line < lines.size(); ++line) {
+    const std::size_t end = first + lines[line].size();
+    sketch::ProjectedStroke own;  // this polyline's pieces over the shared points
+    own.points = projected.points;
+    sketch::Curve3D curve;
+    curve.tolerance = tolerance;
+    curve.spacing = spacing;
+    for (std::size_t i = first; i < end;) {
+      if (!projected.points[i]) {
+        ++i;
+        continue;
+      }
+      std::size_t j = i;
+      std::vector<sketch::PolylinePoint> raw;
+      while (j < end && projected.points[j])
+        raw.push_back({projected.points[j++]->point, 1.0});
+      std::vector<sketch::PolylinePoint> fitted_points =
+          sketch::resample_by_arc_length(raw, spacing);
+      sketch::FitOptions options;
+      options.tolerance = tolerance;
+      options.corners = sketch::find_corners(fitted_points, this->CornerAngle);
+      fitted_points =
+          sketch::smooth_polyline(std::move(fitted_points), this->SmoothingPasses, options.corners);
+      const auto segments = sketch::fit_cubic_beziers(fitted_points, options);
+      if (!segments.empty()) {
+        curve.segments.insert(curve.segments.end(), segments.begin(), segments.end());
+        curve.piece_segments.push_back(segments.size());
+        own.pieces.push_back({i, j - 1});
+        projected.pieces.push_back({i, j - 1});
+      }
+      i = j;
+    }
+    builder.add(sketch::evaluate_curve(curve, own, 0.0, this->SamplesPerSegment),
+                static_cast<int>(line));
+    first = end;
+  }
+  builder.finish(curve_out);
+  sketchpv::hits_to_poly_data(projected, pressures, hits_out);
+  return 1;
+}
+
+void vtkSketchCurveOnSurface::PrintSelf(ostream& os, vtkIndent indent) {
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Mode: " << this->Mode << "\n";
+  os << indent << "Direction: " << this->Direction[0] << " " << this->Direction[1] << " "
+     << this->Direction[2] << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << " Spacing: " << this->Spacing << "\n";
+}

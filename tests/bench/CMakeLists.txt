@@ -1,0 +1,12 @@
+# Google Benchmark micro-benchmarks of the BVH build and traversal (not run by ctest):
+#   build/tests/bench/sketch_micro_bench [--benchmark_filter=...]
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found: tests/bench is skipped (apt-get install libbenchmark-dev)")
+  return()
+endif()
+add_executable(sketch_micro_bench bvh_bench.cpp)
+target_link_libraries(sketch_micro_bench PRIVATE sketch::sketch benchmark::benchmark)
+target_include_directories(sketch_micro_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)
+target_compile_definitions(sketch_micro_bench PRIVATE
+  SKETCH_CGAL_MESH_DIR="${SKETCH_CGAL_MESH_DIR}")

@@ -1,0 +1,190 @@
+// The 8-wide BVH, its packet traversal and the stroke caster against the binary tree and brute
+// force: the same closest hit (t and triangle), on random, edge-aimed and stroke-like rays.
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <random>
+#include <vector>
+
+#include "sketch/bvh.h"
+#include "sketch/mesh_bvh.h"
+#include "sketch/stroke_caster.h"
+#include "sketch/triangle.h"
+#include "sketch/wide_bvh.h"
+#include "test_meshes.h"
+
+namespace sketch {
+namespace {
+
+using testing::grid;
+using testing::triangle_soup;
+using testing::uv_sphere;
+
+/// Closest hit through the binary tree's own traversal (bvh.h), with the same tie rule.
+std::optional<MeshHit> binary_closest(const MeshBvh& mb, const Ray& ray) {
+  const Bvh& bvh = mb.bvh();
+  const TriangleMesh& mesh = mb.mesh();
+  const WatertightRay wr(ray);
+  std::optional<MeshHit> best;
+  traverse_closest(bvh, ray, [&](std::uint32_t first, std::uint32_t count, float t_max) {
+    for (std::uint32_t i = first; i < first + count; ++i) {
+      const std::uint32_t k = bvh.primitive_indices[i];
+      const auto& t = mesh.triangles[k];
+      TriangleHit h;
+      if (intersect_watertight(wr, mesh.positions[t[0]], mesh.positions[t[1]], mesh.positions[t[2]],
+                               ray.t_min, ray.t_max, h) &&
+          (!best || h.t < best->t || (h.t == best->t && k < best->triangle)))
+        best = MeshHit{h.t, k, h.b1, h.b2};
+    }
+    // Prune a little beyond the best, so ties are never pruned away.
+    return best ? std::min(ray.t_max, best->t * (1 + 1e-4f)) : t_max;
+  });
+  return best;
+}
+
+void expect_same(const std::optional<MeshHit>& a, const std::optional<MeshHit>& b, int i) {
+  ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << i;
+  if (!a) return;
+  EXPECT_EQ(a->t, b->t) << "ray " << i;
+  EXPECT_EQ(a->triangle, b->triangle) << "ray " << i;
+  EXPECT_EQ(a->b1, b->b1) << "ray " << i;
+  EXPECT_EQ(a->b2, b->b2) << "ray " << i;
+}
+
+std::vector<Ray> random_rays(int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(-1.5f, 1.5f);
+  std::normal_distribution<float> g(0, 1);
+  std::vector<Ray> rays;
+  for (int i = 0; i < n; ++i)
+    rays.push_back({{u(rng), u(rng), u(rng)}, {g(rng), g(rng), g(rng)}});
+  return rays;
+}
+
+/// Rays from one eye through the grid's vertices and edges: ties between neighbours.
+std::vector<Ray> edge_rays(const TriangleMesh& g, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0, 1);
+  std::vector<Ray> rays;
+  const Vec3f eye{0.3f, 0.6f, 1.5f};
+  while (static_cast<int>(rays.size()) < n) {
+    const auto& tri = g.triangles[rng() % g.triangles.size()];
+    const int e = static_cast<int>(rng() % 3);
+    const Vec3f a = g.positions[tri[e]], b = g.positions[tri[(e + 1) % 3]];
+    const Vec3f target = (rays.size() % 4 == 0) ? a : a + (b - a) * u(rng);
+    rays.push_back({eye, target - eye});
+  }
+  return rays;
+}
+
+TEST(WideBvh, CollapsedTreeHoldsEveryLeafOnce) {
+  const TriangleMesh mesh = triangle_soup(5000, 11);
+  const MeshBvh mb(mesh);
+  const WideBvh& wide = mb.wide();
+  ASSERT_FALSE(wide.empty());
+  std::vector<int> seen(mb.bvh().primitive_indices.size(), 0);
+  std::vector<std::uint32_t> stack{0};
+  std::size_t visited = 0;
+  while (!stack.empty()) {
+    const WideNode& n = wide.nodes[stack.back()];
+    stack.pop_back();
+    ++visited;
+    for (int s = 0; s < kWideArity; ++s) {
+      const std::uint64_t ref = n.child[s];
+      if (ref == 0) {
+        EXPECT_GT(n.bounds[0][s], n.bounds[3][s]) << "empty slots have inverted boxes";
+        continue;
+      }
+      if (wide_is_leaf(ref)) {
+        for (std::uint32_t i = 0; i < wide_leaf_count(ref); ++i)
+          ++seen[wide_leaf_first(ref) + i];
+      } else {
+        stack.push_back(static_cast<std::uint32_t>(ref));
+      }
+    }
+  }
+  EXPECT_EQ(visited, wide.nodes.size());
+  for (int c : seen)
+    EXPECT_EQ(c, 1);
+}
+
+TEST(WideBvh, WideEqualsBinaryEqualsBruteForceOnRandomRays) {
+  const TriangleMesh mesh = triangle_soup(3000, 5);
+  for (const BvhBuilder builder : {BvhBuilder::sah, BvhBuilder::median}) {
+    MeshBvh::Options options;
+    options.builder = builder;
+    const MeshBvh mb(mesh, options);
+    const auto rays = random_rays(3000, 17);
+    for (int i = 0; i < static_cast<int>(rays.size()); ++i) {
+      const auto brute = closest_hit_brute_force(mesh, rays[i]);
+      expect_same(mb.closest_hit(rays[i]), brute, i);
+      expect_same(binary_closest(mb, rays[i]), brute, i);
+      EXPECT_EQ(mb.any_hit(rays[i]), brute.has_value()) << i;
+    }
+  }
+}
+
+TEST(WideBvh, EdgeAimedRaysNeverLeakAndTieTheSameWay) {
+  const TriangleMesh g = grid(40);
+  const MeshBvh mb(g);
+  const auto rays = edge_rays(g, 20000, 3);
+  for (int i = 0; i < static_cast<int>(rays.size()); ++i) {
+    const auto brute = closest_hit_brute_force(g, rays[i]);
+    expect_same(mb.closest_hit(rays[i]), brute, i);
+    expect_same(binary_closest(mb, rays[i]), brute, i);
+  }
+}
+
+TEST(WideBvh, SameTreeAtAnyThreadCount) {
+  const TriangleMesh mesh = uv_sphere(200, 400);  // big enough for parallel subtrees
+  MeshBvh::Options one, many;
+  one.build_threads = 1;
+  many.build_threads = 0;
+  one.keep_binary_tree = many.keep_binary_tree = true;
+  const MeshBvh a(mesh, one), b(mesh, many);
+  ASSERT_EQ(a.bvh().nodes.size(), b.bvh().nodes.size());
+  for (std::size_t i = 0; i < a.bvh().nodes.size(); ++i) {
+    EXPECT_EQ(a.bvh().nodes[i].first, b.bvh().nodes[i].first);
+    EXPECT_EQ(a.bvh().nodes[i].count, b.bvh().nodes[i].count);
+  }
+  EXPECT_EQ(a.bvh().primitive_indices, b.bvh().primitive_indices);
+  // The binary tree rebuilt on demand is the same tree.
+  MeshBvh::Options lazy;
+  const MeshBvh c(mesh, lazy);
+  EXPECT_EQ(c.bvh().primitive_indices, a.bvh().primitive_indices);
+}
+
+TEST(StrokeCaster, EqualsPlainClosestHitAsDoPackets) {
+  const TriangleMesh sphere = uv_sphere(96, 192, 1.0f);
+  const TriangleMesh g = grid(48);
+  for (const TriangleMesh* mesh : {&sphere, &g}) {
+    const MeshBvh mb(*mesh);
+    // A stroke: one eye, directions along a smooth curve, plus edge-aimed samples mixed in.
+    std::vector<Ray> rays;
+    const Vec3f eye{0.2f, 0.4f, 2.5f};
+    for (int i = 0; i < 3000; ++i) {
+      const float s = i * 0.002f;
+      const Vec3f target{0.5f * std::sin(3 * s) + 0.4f, 0.5f * std::cos(2 * s) + 0.5f, 0};
+      rays.push_back({eye, target - eye});
+    }
+    for (const Ray& r : edge_rays(g, 2000, 9))
+      rays.push_back({eye, r.direction});
+    for (const Ray& r : random_rays(1000, 21))
+      rays.push_back(r);  // no shared origin
+
+    StrokeCaster one_by_one(mb);
+    StrokeCaster packets(mb);
+    std::vector<std::optional<MeshHit>> batch(rays.size()), packed(rays.size());
+    packets.cast(rays, batch);
+    mb.closest_hits(rays, packed);
+    for (int i = 0; i < static_cast<int>(rays.size()); ++i) {
+      const auto plain = mb.closest_hit(rays[i]);
+      expect_same(one_by_one.cast(rays[i]), plain, i);
+      expect_same(batch[i], plain, i);
+      expect_same(packed[i], plain, i);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sketch
