@@ -7,11 +7,14 @@
 #include <QCloseEvent>
 #include <QColorDialog>
 #include <QComboBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMimeData>
 #include <QStatusBar>
 #include <QToolBar>
 
@@ -100,6 +103,7 @@ MainWindow::MainWindow()
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   tablet_input_->restore_settings();
   update_title();
+  setAcceptDrops(true);
   resize(1280, 800);
 }
 
@@ -247,6 +251,23 @@ void MainWindow::set_stroke_style(StrokeStyle style) {
 bool MainWindow::save_screenshot(const QString& path) {
   view_->render();
   return view_->grabFramebuffer().save(path, "PNG");
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  if (event->mimeData()->hasUrls()) event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  for (const QUrl& url : event->mimeData()->urls()) {
+    const QString path = url.toLocalFile();
+    if (path.isEmpty()) continue;
+    if (path.endsWith(".sketch.json")) {
+      if (files_->may_close()) files_->open(path);
+      break;
+    }
+    files_->add_mesh(path);  // an unreadable file gets a message naming it
+  }
+  event->acceptProposedAction();
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

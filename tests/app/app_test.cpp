@@ -2,12 +2,14 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QDir>
+#include <QMimeData>
 #include <QMouseEvent>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QTabletEvent>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QUrl>
 
 #include <cmath>
 #include <fstream>
@@ -16,6 +18,7 @@
 #include "image_compare.h"
 #include "main_window.h"
 #include "replay.h"
+#include "scan_jobs.h"
 #include "session.h"
 #include "sketch/curve.h"
 #include "sketch/document.h"
@@ -231,6 +234,22 @@ class AppTest : public QObject {
     QCOMPARE(again.session().document().strokes.size(), std::size_t{1});
     QCOMPARE(document_to_json(again.session().document(), dir_.path().toStdString()), saved);
     QCOMPARE(again.session().scans().size(), std::size_t{1});
+  }
+
+  void droppingAMeshAddsItUndoably() {
+    auto w = open_sphere();
+    QMimeData data;
+    data.setUrls({QUrl::fromLocalFile(sphere_)});
+    QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(w.get(), &enter);
+    QVERIFY(enter.isAccepted());
+    QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &data, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(w.get(), &drop);
+    w->jobs().wait();
+    QCOMPARE(w->session().scans().size(), std::size_t{2});
+    QCOMPARE(w->session().undo_stack()->undoText(), QString("Add mesh sphere.off"));
+    w->session().undo_stack()->undo();
+    QCOMPARE(w->session().scans().size(), std::size_t{1});
   }
 
   void noArgumentStartOpensTheSampleScan() {
