@@ -45,7 +45,9 @@ struct WatertightRay {
 /// Watertight test: a ray through an edge or vertex shared by triangles hits at least one of
 /// them, whatever the rounding. Edge functions that round to exactly zero are recomputed in
 /// double, as the paper prescribes. Accepts t in (t_min, t_max); edges and vertices count as
-/// inside; degenerate (zero-area) triangles never hit. Both faces hit (no culling).
+/// inside. Both faces hit (no culling). A zero-area triangle can still report a hit through
+/// rounding (collinear vertices seen edge-on): callers exclude such triangles first, as MeshBvh
+/// and closest_hit_brute_force do with triangle_usable().
 bool intersect_watertight(const WatertightRay& ray, const Vec3f& v0, const Vec3f& v1,
                           const Vec3f& v2, float t_min, float t_max, TriangleHit& hit);
 
