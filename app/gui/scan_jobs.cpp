@@ -7,6 +7,8 @@
 #include <QStatusBar>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <cstdio>
+
 namespace sketch::gui {
 
 ScanJobs::ScanJobs(QStatusBar* status_bar)
@@ -49,15 +51,18 @@ void ScanJobs::start_next() {
   cancel_button_->setVisible(true);
   status_bar_->showMessage(tr("Loading %1…").arg(QFileInfo(job.paths.value(0)).fileName()));
   watcher_ = new QFutureWatcher<ScanJobResult>(this);
-  connect(watcher_, &QFutureWatcher<ScanJobResult>::finished, this,
-          [this, done = std::move(job.done)] {
-            ScanJobResult result = watcher_->result();
-            watcher_->deleteLater();
-            watcher_ = nullptr;
-            status_bar_->clearMessage();
-            done(std::move(result));
-            start_next();
-          });
+  connect(
+      watcher_, &QFutureWatcher<ScanJobResult>::finished, this, [this, done = std::move(job.done)] {
+        ScanJobResult result = watcher_->result();
+        watcher_->deleteLater();
+        watcher_ = nullptr;
+        status_bar_->clearMessage();
+        for (const LoadedScan& scan : result.scans)
+          std::fprintf(stderr, "sketch3d: %s: %zu triangles, read in %.0f ms, BVH in %.0f ms\n",
+                       scan.path.c_str(), scan.mesh->triangle_count(), scan.load_ms, scan.build_ms);
+        done(std::move(result));
+        start_next();
+      });
   watcher_->setFuture(QtConcurrent::run([paths = job.paths, cancel] {
     ScanJobResult r;
     for (const QString& p : paths) {
