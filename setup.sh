@@ -13,7 +13,22 @@ esac
 
 bash scripts/deps.sh
 jobs=${SKETCH_JOBS:-2}
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+
+# The tests use CGAL's mesh collection, shipped by libcgal-demo under /usr/share/doc. Images
+# that drop /usr/share/doc at install time lose it: then take it from the package itself.
+cgal_archive=${SKETCH_CGAL_DATA_ARCHIVE:-/usr/share/doc/libcgal-dev/data.tar.gz}
+if [ ! -f "$cgal_archive" ]; then
+  cache="$PWD/build/.cache/libcgal-demo"
+  cgal_archive="$cache/usr/share/doc/libcgal-dev/data.tar.gz"
+  if [ ! -f "$cgal_archive" ]; then
+    echo "setup: $cgal_archive missing; extracting it from the libcgal-demo package"
+    mkdir -p "$cache"
+    (cd "$cache" && apt-get download libcgal-demo && dpkg -x libcgal-demo_*.deb .)
+  fi
+fi
+data=(-DSKETCH_CGAL_DATA_ARCHIVE="$cgal_archive")
+
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release "${data[@]}"
 cmake --build build -j "$jobs"
 
 case "$mode" in
@@ -23,13 +38,13 @@ case "$mode" in
   test)
     # libsketch's own tests with AddressSanitizer and UndefinedBehaviorSanitizer.
     cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSKETCH_SANITIZE=ON \
-      -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF -DSKETCH_BUILD_BENCH=OFF
+      -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF -DSKETCH_BUILD_BENCH=OFF "${data[@]}"
     cmake --build build-asan -j "$jobs"
     ctest --test-dir build-asan --output-on-failure -j "$jobs" -L unit
     # libFuzzer targets of the tablet layer (clang only), about 20 s in all.
     cmake -S . -B build-fuzz -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
       -DSKETCH_BUILD_FUZZ=ON -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF \
-      -DSKETCH_BUILD_BENCH=OFF
+      -DSKETCH_BUILD_BENCH=OFF "${data[@]}"
     cmake --build build-fuzz -j "$jobs"
     ctest --test-dir build-fuzz --output-on-failure -L fuzz
     # The ParaView plugin: its own build against ParaView's VTK, pvbatch tests serial and MPI.

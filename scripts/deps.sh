@@ -12,8 +12,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # reference engines for validation and benchmarks, and their data
   libcgal-dev libcgal-demo libgmp-dev libmpfr-dev libboost-dev libembree-dev
-  # GUI tests under a virtual X server
-  xvfb xauth
+  # GUI tests under a virtual X server (with a font for the widgets)
+  xvfb xauth fonts-dejavu-core
 )
 
 missing=()
