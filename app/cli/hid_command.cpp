@@ -18,6 +18,7 @@
 #include "sketch/tablet/area_mapping.h"
 #include "sketch/tablet/hid_recording.h"
 #include "sketch/tablet/pen_fields.h"
+#include "sketch/tablet/recording_header.h"
 #include "sketch/tablet/report_decoder.h"
 
 namespace sketch::cli {
@@ -202,23 +203,11 @@ int run_record(const std::vector<std::string>& argv) {
   const std::string out_path = args.required("out");
 
   auto device = app::open_hid_device(device_path);
-  const TabletDeviceInfo info = device->info();
-  HidRecording rec;
-  rec.descriptor = device->report_descriptor();
-  rec.name = info.name();
-  rec.bus = info.bus;
-  rec.vendor_id = info.vendor_id;
-  rec.product_id = info.product_id;
-  rec.comments = {" recorded by sketch3d-cli hid record from " + device_path};
-  try {
-    const PenFieldMap map = build_pen_field_map(parse_report_descriptor(rec.descriptor));
-    std::istringstream lines(describe(map));
-    for (std::string line; std::getline(lines, line);)
-      rec.comments.push_back(" " + line);
-  } catch (const TabletError& e) {
-    std::fprintf(stderr, "hid record: warning: %s (recording anyway)\n", e.what());
-    rec.comments.push_back(std::string(" ") + e.what());
-  }
+  std::string warning;
+  const HidRecording rec = recording_header(
+      *device, "recorded by sketch3d-cli hid record from " + device_path, &warning);
+  if (!warning.empty())
+    std::fprintf(stderr, "hid record: warning: %s (recording anyway)\n", warning.c_str());
 
   std::ofstream out(out_path);
   if (!out) throw UsageError(out_path + ": cannot write file");

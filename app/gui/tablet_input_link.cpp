@@ -1,5 +1,7 @@
 #include "tablet_input_link.h"
 
+#include "sketch/tablet/recording_header.h"
+
 namespace sketch::gui {
 
 using namespace sketch::tablet;
@@ -46,7 +48,8 @@ TabletLink::~TabletLink() {
 }
 
 void TabletLink::start() {
-  header_ = recording_header(*tap_, name_.toStdString());
+  header_ = tablet::recording_header(
+      *tap_, "recorded by sketch3d (Input > Record input) from " + name_.toStdString());
   session_.start();
 }
 

@@ -3,35 +3,11 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <sstream>
 #include <stdexcept>
-
-#include "sketch/tablet/hid_descriptor.h"
-#include "sketch/tablet/pen_fields.h"
 
 namespace sketch::gui {
 
 using namespace sketch::tablet;
-
-HidRecording recording_header(TabletDevice& device, const std::string& origin) {
-  const TabletDeviceInfo info = device.info();
-  HidRecording rec;
-  rec.descriptor = device.report_descriptor();
-  rec.name = info.name();
-  rec.bus = info.bus;
-  rec.vendor_id = info.vendor_id;
-  rec.product_id = info.product_id;
-  rec.comments = {" recorded by sketch3d (Input > Record input) from " + origin};
-  try {
-    std::istringstream lines(
-        describe(build_pen_field_map(parse_report_descriptor(rec.descriptor))));
-    for (std::string line; std::getline(lines, line);)
-      rec.comments.push_back(" " + line);
-  } catch (const TabletError& e) {
-    rec.comments.push_back(std::string(" ") + e.what());
-  }
-  return rec;
-}
 
 HidRecorder::HidRecorder(const std::string& path, const HidRecording& header)
     : path_(path), temp_(path + ".partial-" + std::to_string(::getpid())) {

@@ -18,10 +18,6 @@
 
 namespace sketch::gui {
 
-/// The header of a capture of `device`: descriptor, name, bus and ids, and comments saying
-/// where it came from and what the descriptor declares. Throws TabletDeviceError.
-tablet::HidRecording recording_header(tablet::TabletDevice& device, const std::string& origin);
-
 class HidRecorder {
  public:
   /// Opens `<path>.partial-<pid>` and writes the header. Throws std::runtime_error when the

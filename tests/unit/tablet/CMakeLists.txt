@@ -4,6 +4,7 @@ add_executable(sketch_tablet_tests
   hid_descriptor_test.cpp
   hid_recording_test.cpp
   real_tablets_test.cpp
+  recording_header_test.cpp
   report_codec_test.cpp
   tablet_session_test.cpp
   tablet_test_support.cpp
