@@ -5,7 +5,10 @@
 #         -DSKETCH_BUILD_FUZZ=ON -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF
 #   ninja -C build-fuzz && ctest --test-dir build-fuzz -L fuzz
 option(SKETCH_BUILD_FUZZ "Build the libFuzzer targets (clang only) and run them briefly in ctest" OFF)
-set(SKETCH_FUZZ_SECONDS 6 CACHE STRING "Seconds each fuzz target runs under ctest")
+set(SKETCH_FUZZ_SECONDS 6 CACHE STRING "Seconds each fuzz target runs under ctest, at most")
+# A fixed seed and a fixed number of runs make the ctest runs repeatable (CI must not fail by
+# chance); fuzz longer by hand with a random seed, e.g. fuzz_decoder -max_total_time=600.
+set(SKETCH_FUZZ_RUNS 30000 CACHE STRING "Inputs each fuzz target tries under ctest")
 if(NOT SKETCH_BUILD_FUZZ)
   return()
 endif()
@@ -30,9 +33,15 @@ foreach(target descriptor decoder recording)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_${target})
   file(MAKE_DIRECTORY ${corpus})
+  # Inputs that once crashed a target stay in tests/fuzz/regressions/<target>/ and run first.
+  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
+  add_test(NAME fuzz_${target}_regressions
+    COMMAND fuzz_${target} -runs=0 -rss_limit_mb=2048 ${regressions})
+  set_tests_properties(fuzz_${target}_regressions PROPERTIES LABELS fuzz TIMEOUT 60)
   add_test(NAME fuzz_${target}
-    COMMAND fuzz_${target} -max_total_time=${SKETCH_FUZZ_SECONDS} -timeout=10
-      -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 ${corpus} ${seed_dir}/${target})
+    COMMAND fuzz_${target} -seed=1 -runs=${SKETCH_FUZZ_RUNS} -max_total_time=${SKETCH_FUZZ_SECONDS}
+      -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 ${corpus}
+      ${seed_dir}/${target} ${regressions})
   set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_seeds
     TIMEOUT 120)
 endforeach()

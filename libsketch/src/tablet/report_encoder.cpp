@@ -74,6 +74,14 @@ void put(std::span<std::uint8_t> report, bool with_id, const PenField& f, std::i
   insert_bits(report, std::uint64_t(f.bit_offset) + (with_id ? 8 : 0), n, std::uint64_t(value));
 }
 
+/// A switch that is on: any nonzero value decodes as on, and a signed one-bit field holds only
+/// 0 and -1.
+void put_switch(std::span<std::uint8_t> report, bool with_id, const PenField& f, bool on,
+                const char* name) {
+  const std::int64_t value = !on ? 0 : (f.is_signed() && f.bit_size == 1 ? -1 : 1);
+  put(report, with_id, f, value, name);
+}
+
 }  // namespace
 
 std::vector<std::uint8_t> encode_report(const PenFieldMap& map, const PenReportLayout& l,
@@ -86,12 +94,12 @@ std::vector<std::uint8_t> encode_report(const PenFieldMap& map, const PenReportL
   put(report, id, l.pressure, s.raw.pressure, "Tip Pressure");
   put(report, id, l.tilt_x, s.raw.tilt_x, "X Tilt");
   put(report, id, l.tilt_y, s.raw.tilt_y, "Y Tilt");
-  put(report, id, l.tip, s.tip ? 1 : 0, "Tip Switch");
-  put(report, id, l.in_range, s.in_range ? 1 : 0, "In Range");
-  put(report, id, l.barrel, s.barrel ? 1 : 0, "Barrel Switch");
-  put(report, id, l.secondary_barrel, s.secondary_barrel ? 1 : 0, "Secondary Barrel Switch");
-  put(report, id, l.eraser, s.eraser ? 1 : 0, "Eraser");
-  put(report, id, l.invert, s.invert ? 1 : 0, "Invert");
+  put_switch(report, id, l.tip, s.tip, "Tip Switch");
+  put_switch(report, id, l.in_range, s.in_range, "In Range");
+  put_switch(report, id, l.barrel, s.barrel, "Barrel Switch");
+  put_switch(report, id, l.secondary_barrel, s.secondary_barrel, "Secondary Barrel Switch");
+  put_switch(report, id, l.eraser, s.eraser, "Eraser");
+  put_switch(report, id, l.invert, s.invert, "Invert");
   return report;
 }
 
