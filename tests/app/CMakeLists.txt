@@ -1,6 +1,6 @@
 # The real app under a (virtual) X server: real widgets, real mouse and tablet events.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
-add_executable(sketch_app_tests app_test.cpp image_compare.cpp)
+add_executable(sketch_app_tests app_test.cpp app_test_support.cpp image_compare.cpp)
 set_target_properties(sketch_app_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(sketch_app_tests PRIVATE sketch_gui Qt5::Test)
 target_compile_definitions(sketch_app_tests PRIVATE
@@ -14,7 +14,7 @@ set_tests_properties(app PROPERTIES LABELS app TIMEOUT 600
   ENVIRONMENT "SKETCH3D_NO_DIALOGS=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/data")
 
 # Pen tablets in the app: .hid replays, live (fake) devices, Record input, unplugging.
-add_executable(sketch_tablet_input_tests tablet_input_test.cpp)
+add_executable(sketch_tablet_input_tests tablet_input_test.cpp app_test_support.cpp)
 set_target_properties(sketch_tablet_input_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(sketch_tablet_input_tests PRIVATE sketch_gui Qt5::Test)
 target_compile_definitions(sketch_tablet_input_tests PRIVATE

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "app_test_support.h"
 #include "document_files.h"
 #include "image_compare.h"
 #include "main_window.h"
@@ -31,31 +32,8 @@ using namespace sketch::gui;
 
 namespace {
 
-/// A closed UV sphere of radius 1 at the origin, written as OFF.
 QString write_sphere(const QString& dir) {
-  const int rings = 48, segments = 96;
-  std::ofstream out((dir + "/sphere.off").toStdString());
-  out << "OFF\n" << 2 + (rings - 1) * segments << " " << 2 * segments * (rings - 1) << " 0\n";
-  out << "0 0 1\n";
-  for (int r = 1; r < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      const double th = M_PI * r / rings, ph = 2 * M_PI * s / segments;
-      out << std::sin(th) * std::cos(ph) << " " << std::sin(th) * std::sin(ph) << " "
-          << std::cos(th) << "\n";
-    }
-  out << "0 0 -1\n";
-  auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + s % segments; };
-  const int south = 1 + (rings - 1) * segments;
-  for (int s = 0; s < segments; ++s)
-    out << "3 0 " << ring(1, s) << " " << ring(1, s + 1) << "\n";
-  for (int r = 1; r + 1 < rings; ++r)
-    for (int s = 0; s < segments; ++s) {
-      out << "3 " << ring(r, s) << " " << ring(r + 1, s) << " " << ring(r + 1, s + 1) << "\n";
-      out << "3 " << ring(r, s) << " " << ring(r + 1, s + 1) << " " << ring(r, s + 1) << "\n";
-    }
-  for (int s = 0; s < segments; ++s)
-    out << "3 " << ring(rings - 1, s) << " " << south << " " << ring(rings - 1, s + 1) << "\n";
-  return dir + "/sphere.off";
+  return testing::write_unit_sphere(dir + "/sphere.off", 48, 96);
 }
 
 Camera front_camera() {
@@ -115,20 +93,8 @@ class AppTest : public QObject {
   /// Every placed point is the closest hit of its sample's camera ray, found by testing every
   /// triangle (no BVH, no scene), and lies on the unit sphere.
   void check_points_on_mesh(const DrawnStroke& s) {
-    int placed = 0;
-    for (std::size_t i = 0; i < s.stroke.samples.size(); ++i) {
-      const auto& hit = s.projection.points[i];
-      if (!hit) continue;
-      ++placed;
-      const PenSample& p = s.stroke.samples[i];
-      const auto truth = closest_hit_brute_force(*mesh_, s.stroke.camera.ray(p.x, p.y).to_float());
-      QVERIFY(truth.has_value());
-      QCOMPARE(static_cast<std::uint32_t>(hit->triangle), truth->triangle);
-      const Vec3d expected = s.stroke.camera.ray(p.x, p.y).at(truth->t);
-      QVERIFY(length(hit->point - expected) < 1e-5);
-      QVERIFY(std::abs(length(hit->point) - 1.0) < 2e-3);
-    }
-    QVERIFY(placed > 10);
+    const QString wrong = testing::stroke_off_mesh(*mesh_, s, 11, 2e-3);
+    QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
   }
 
  private slots:

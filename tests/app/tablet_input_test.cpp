@@ -21,6 +21,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "app_test_support.h"
 #include "document_files.h"
 #include "main_window.h"
 #include "session.h"
@@ -48,31 +49,7 @@ const QString xppen_file = hid_data + "/xppen_artist_16_pro_28bd_900a.hid";
 
 /// A UV sphere of radius 1 at the origin, as OFF.
 QString write_ball(const QString& dir) {
-  const int stacks = 40, slices = 80;
-  const QString path = dir + "/ball.off";
-  std::ofstream out(path.toStdString());
-  const int rings = stacks - 1;
-  out << "OFF\n" << 2 + rings * slices << ' ' << slices * (rings + 1) << " 0\n0 0 1\n";
-  for (int i = 1; i <= rings; ++i) {
-    const double theta = M_PI * i / stacks;
-    for (int j = 0; j < slices; ++j) {
-      const double phi = 2 * M_PI * j / slices;
-      out << std::sin(theta) * std::cos(phi) << ' ' << std::sin(theta) * std::sin(phi) << ' '
-          << std::cos(theta) << '\n';
-    }
-  }
-  out << "0 0 -1\n";
-  auto vtx = [&](int ring, int j) { return 1 + (ring - 1) * slices + (j % slices); };
-  const int bottom = 1 + rings * slices;
-  for (int j = 0; j < slices; ++j)
-    out << "3 0 " << vtx(1, j) << ' ' << vtx(1, j + 1) << '\n';
-  for (int i = 1; i < rings; ++i)
-    for (int j = 0; j < slices; ++j)
-      out << "4 " << vtx(i, j) << ' ' << vtx(i + 1, j) << ' ' << vtx(i + 1, j + 1) << ' '
-          << vtx(i, j + 1) << '\n';
-  for (int j = 0; j < slices; ++j)
-    out << "3 " << vtx(rings, j) << ' ' << bottom << ' ' << vtx(rings, j + 1) << '\n';
-  return path;
+  return sketch::testing::write_unit_sphere(dir + "/ball.off", 40, 80);
 }
 
 /// Events [first, last) of a recording, same header.
@@ -227,19 +204,8 @@ class TabletInputTest : public QObject {
   /// Every placed point is the closest hit of its sample's ray (every triangle tested) and
   /// lies on the unit ball.
   void check_on_mesh(const DrawnStroke& s, int at_least) {
-    int placed = 0;
-    for (std::size_t i = 0; i < s.stroke.samples.size(); ++i) {
-      const auto& hit = s.projection.points[i];
-      if (!hit) continue;
-      ++placed;
-      const PenSample& p = s.stroke.samples[i];
-      const auto truth = closest_hit_brute_force(*mesh_, s.stroke.camera.ray(p.x, p.y).to_float());
-      QVERIFY(truth.has_value());
-      QCOMPARE(static_cast<std::uint32_t>(hit->triangle), truth->triangle);
-      QVERIFY(length(hit->point - s.stroke.camera.ray(p.x, p.y).at(truth->t)) < 1e-5);
-      QVERIFY(std::abs(length(hit->point) - 1.0) < 5e-3);
-    }
-    QVERIFY2(placed >= at_least, qPrintable(QString("%1 placed").arg(placed)));
+    const QString wrong = sketch::testing::stroke_off_mesh(*mesh_, s, at_least, 5e-3);
+    QVERIFY2(wrong.isEmpty(), qPrintable(wrong));
   }
 
  private slots:
