@@ -9,8 +9,8 @@
 namespace sketch::bench {
 
 /// stroke: a StrokeCaster over the rays in order; plain: MeshBvh::closest_hit per ray;
-/// packets: MeshBvh::closest_hits.
-enum class SketchMode { stroke, plain, packets };
+/// stream: MeshBvh::closest_hits.
+enum class SketchMode { stroke, plain, stream };
 std::unique_ptr<Engine> make_sketch_engine(SketchMode mode);
 std::unique_ptr<Engine> make_embree_engine(bool robust);
 std::unique_ptr<Engine> make_cgal_engine();

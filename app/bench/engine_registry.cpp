@@ -6,14 +6,14 @@
 namespace sketch::bench {
 
 std::vector<std::string> known_engines() {
-  return {"sketch",        "sketch-plain", "sketch-packets", "embree",
-          "embree-robust", "cgal",         "vtk-static",     "vtk-obb"};
+  return {"sketch",        "sketch-plain", "sketch-stream", "embree",
+          "embree-robust", "cgal",         "vtk-static",    "vtk-obb"};
 }
 
 std::unique_ptr<Engine> make_engine(const std::string& name) {
   if (name == "sketch") return make_sketch_engine(SketchMode::stroke);
   if (name == "sketch-plain") return make_sketch_engine(SketchMode::plain);
-  if (name == "sketch-packets") return make_sketch_engine(SketchMode::packets);
+  if (name == "sketch-stream") return make_sketch_engine(SketchMode::stream);
 #ifdef SKETCH_BENCH_HAVE_EMBREE
   if (name == "embree") return make_embree_engine(false);
   if (name == "embree-robust") return make_embree_engine(true);

@@ -1,7 +1,7 @@
 // libsketch adapter: MeshBvh (8-wide BVH collapsed from the binned SAH tree). Three ways to cast,
 // all with the same answers: "sketch" through a StrokeCaster (each ray starts from the previous
-// ray's hit leaf), "sketch-plain" MeshBvh::closest_hit per ray, "sketch-packets"
-// MeshBvh::closest_hits (runs of rays from one origin traced as packets of eight).
+// ray's hit leaf), "sketch-plain" MeshBvh::closest_hit per ray, "sketch-stream"
+// MeshBvh::closest_hits (eight rays traced at once, their steps interleaved).
 #include <algorithm>
 #include <optional>
 
@@ -40,7 +40,7 @@ class SketchEngine final : public Engine {
         put(caster.cast(rays[i]), out[i]);
       return;
     }
-    // Packets, in blocks so the hits buffer stays small.
+    // The stream, in blocks so the hits buffer stays small.
     std::optional<MeshHit> hits[1024];
     for (std::size_t b = 0; b < rays.size(); b += 1024) {
       const std::size_t n = std::min<std::size_t>(1024, rays.size() - b);

@@ -1,11 +1,12 @@
-// Internal: the watertight ray/triangle test (triangle.h) on up to four triangles of a leaf at
-// once, SSE, with exactly the scalar test's arithmetic and answers.
+// Internal: the watertight ray/triangle test (triangle.h) on the triangles of a leaf at once,
+// eight lanes with AVX (SKETCH_SIMD=avx2), four with SSE, with exactly the scalar test's
+// arithmetic and answers.
 //
 // A leaf's triangles are stored structure-of-arrays, without padding: for a leaf whose first
 // slot is f and which holds c triangles, nine rows of c floats start at data + 9 f (v0.x v0.y
-// v0.z v1.x ... v2.z), so row(vertex j, axis a) = data + 9 f + (3 j + a) c. A group of four
-// lanes may read past the row into the next one (or into the array's 4-float tail padding);
-// those lanes are masked off.
+// v0.z v1.x ... v2.z), so row(vertex j, axis a) = data + 9 f + (3 j + a) c. A group of lanes may
+// read past the row into the next one (or into the array's tail padding); those lanes are
+// masked off.
 #pragma once
 
 #include <immintrin.h>
@@ -16,102 +17,198 @@
 
 namespace sketch::detail {
 
-inline constexpr int kLeafTailPadding = 4;
-
-/// Per-ray constants of the four-lane test.
-struct LeafRay {
-  __m128 o[3];  // origin by permuted axis: o[0] along kx, o[1] ky, o[2] kz
-  __m128 sx, sy, sz;
-  int kx, ky, kz;
-  explicit LeafRay(const WatertightRay& r) : kx(r.kx), ky(r.ky), kz(r.kz) {
-    o[0] = _mm_set1_ps(r.origin[kx]);
-    o[1] = _mm_set1_ps(r.origin[ky]);
-    o[2] = _mm_set1_ps(r.origin[kz]);
-    sx = _mm_set1_ps(r.sx);
-    sy = _mm_set1_ps(r.sy);
-    sz = _mm_set1_ps(r.sz);
+/// One SIMD register of floats, with the few operations the test needs.
+struct Lanes {
+#if defined(__AVX__)
+  static constexpr int kCount = 8;
+  __m256 v;
+  static Lanes set1(float x) {
+    return {_mm256_set1_ps(x)};
   }
+  static Lanes loadu(const float* p) {
+    return {_mm256_loadu_ps(p)};
+  }
+  static Lanes load(const float* p) {
+    return {_mm256_load_ps(p)};
+  }
+  void store(float* p) const {
+    _mm256_store_ps(p, v);
+  }
+  friend Lanes operator+(Lanes a, Lanes b) {
+    return {_mm256_add_ps(a.v, b.v)};
+  }
+  friend Lanes operator-(Lanes a, Lanes b) {
+    return {_mm256_sub_ps(a.v, b.v)};
+  }
+  friend Lanes operator*(Lanes a, Lanes b) {
+    return {_mm256_mul_ps(a.v, b.v)};
+  }
+  friend Lanes operator/(Lanes a, Lanes b) {
+    return {_mm256_div_ps(a.v, b.v)};
+  }
+  friend Lanes operator|(Lanes a, Lanes b) {
+    return {_mm256_or_ps(a.v, b.v)};
+  }
+  friend Lanes operator&(Lanes a, Lanes b) {
+    return {_mm256_and_ps(a.v, b.v)};
+  }
+  friend Lanes operator^(Lanes a, Lanes b) {
+    return {_mm256_xor_ps(a.v, b.v)};
+  }
+  friend Lanes operator==(Lanes a, Lanes b) {
+    return {_mm256_cmp_ps(a.v, b.v, _CMP_EQ_OQ)};
+  }
+  friend Lanes operator<(Lanes a, Lanes b) {
+    return {_mm256_cmp_ps(a.v, b.v, _CMP_LT_OQ)};
+  }
+  friend Lanes operator>(Lanes a, Lanes b) {
+    return {_mm256_cmp_ps(a.v, b.v, _CMP_GT_OQ)};
+  }
+  unsigned mask() const {
+    return static_cast<unsigned>(_mm256_movemask_ps(v));
+  }
+#else
+  static constexpr int kCount = 4;
+  __m128 v;
+  static Lanes set1(float x) {
+    return {_mm_set1_ps(x)};
+  }
+  static Lanes loadu(const float* p) {
+    return {_mm_loadu_ps(p)};
+  }
+  static Lanes load(const float* p) {
+    return {_mm_load_ps(p)};
+  }
+  void store(float* p) const {
+    _mm_store_ps(p, v);
+  }
+  friend Lanes operator+(Lanes a, Lanes b) {
+    return {_mm_add_ps(a.v, b.v)};
+  }
+  friend Lanes operator-(Lanes a, Lanes b) {
+    return {_mm_sub_ps(a.v, b.v)};
+  }
+  friend Lanes operator*(Lanes a, Lanes b) {
+    return {_mm_mul_ps(a.v, b.v)};
+  }
+  friend Lanes operator/(Lanes a, Lanes b) {
+    return {_mm_div_ps(a.v, b.v)};
+  }
+  friend Lanes operator|(Lanes a, Lanes b) {
+    return {_mm_or_ps(a.v, b.v)};
+  }
+  friend Lanes operator&(Lanes a, Lanes b) {
+    return {_mm_and_ps(a.v, b.v)};
+  }
+  friend Lanes operator^(Lanes a, Lanes b) {
+    return {_mm_xor_ps(a.v, b.v)};
+  }
+  friend Lanes operator==(Lanes a, Lanes b) {
+    return {_mm_cmpeq_ps(a.v, b.v)};
+  }
+  friend Lanes operator<(Lanes a, Lanes b) {
+    return {_mm_cmplt_ps(a.v, b.v)};
+  }
+  friend Lanes operator>(Lanes a, Lanes b) {
+    return {_mm_cmpgt_ps(a.v, b.v)};
+  }
+  unsigned mask() const {
+    return static_cast<unsigned>(_mm_movemask_ps(v));
+  }
+#endif
+};
+
+/// Triangles tested together by one intersect_leaf call.
+inline constexpr int kLeafLanes = Lanes::kCount;
+/// Floats after the last leaf's rows that a group may read (and mask off).
+inline constexpr int kLeafTailPadding = kLeafLanes;
+
+/// Per-ray constants of the test.
+struct LeafRay {
+  Lanes o[3];  // origin by permuted axis: o[0] along kx, o[1] ky, o[2] kz
+  Lanes sx, sy, sz;
+  int kx, ky, kz;
+  explicit LeafRay(const WatertightRay& r)
+      : o{Lanes::set1(r.origin[r.kx]), Lanes::set1(r.origin[r.ky]), Lanes::set1(r.origin[r.kz])},
+        sx(Lanes::set1(r.sx)),
+        sy(Lanes::set1(r.sy)),
+        sz(Lanes::set1(r.sz)),
+        kx(r.kx),
+        ky(r.ky),
+        kz(r.kz) {}
 };
 
 /// Results of one group: lanes set in the returned mask hit with t in (t_min, t_max).
 struct LeafHits {
-  alignas(16) float t[4];
-  alignas(16) float b1[4];
-  alignas(16) float b2[4];
+  alignas(32) float t[kLeafLanes];
+  alignas(32) float b1[kLeafLanes];
+  alignas(32) float b2[kLeafLanes];
 };
 
-/// Tests `lanes` (1..4) triangles whose rows start at data + base (row stride `stride`, lane
+/// Tests `lanes` (1..kLeafLanes) triangles whose rows start at data (row stride `stride`, lane
 /// offset `lane0` within the rows). Returns the mask of hits and fills `out` for those lanes.
-inline unsigned intersect_leaf4(const LeafRay& r, const float* data, std::uint32_t stride,
-                                std::uint32_t lane0, int lanes, float t_min, float t_max,
-                                LeafHits& out) {
-  auto row = [&](int j, int a) { return _mm_loadu_ps(data + (3 * j + a) * stride + lane0); };
-  __m128 px[3], py[3], pz[3];
+inline unsigned intersect_leaf(const LeafRay& r, const float* data, std::uint32_t stride,
+                               std::uint32_t lane0, int lanes, float t_min, float t_max,
+                               LeafHits& out) {
+  auto row = [&](int j, int a) { return Lanes::loadu(data + (3 * j + a) * stride + lane0); };
+  Lanes px[3], py[3], pz[3];
   for (int j = 0; j < 3; ++j) {
-    const __m128 rx = _mm_sub_ps(row(j, r.kx), r.o[0]);
-    const __m128 ry = _mm_sub_ps(row(j, r.ky), r.o[1]);
-    pz[j] = _mm_sub_ps(row(j, r.kz), r.o[2]);
-    px[j] = _mm_sub_ps(rx, _mm_mul_ps(r.sx, pz[j]));
-    py[j] = _mm_sub_ps(ry, _mm_mul_ps(r.sy, pz[j]));
+    const Lanes rx = row(j, r.kx) - r.o[0];
+    const Lanes ry = row(j, r.ky) - r.o[1];
+    pz[j] = row(j, r.kz) - r.o[2];
+    px[j] = rx - r.sx * pz[j];
+    py[j] = ry - r.sy * pz[j];
   }
   // a = vertex 0, b = vertex 1, c = vertex 2, as in the scalar test.
-  __m128 u = _mm_sub_ps(_mm_mul_ps(px[2], py[1]), _mm_mul_ps(py[2], px[1]));
-  __m128 v = _mm_sub_ps(_mm_mul_ps(px[0], py[2]), _mm_mul_ps(py[0], px[2]));
-  __m128 w = _mm_sub_ps(_mm_mul_ps(px[1], py[0]), _mm_mul_ps(py[1], px[0]));
+  Lanes u = px[2] * py[1] - py[2] * px[1];
+  Lanes v = px[0] * py[2] - py[0] * px[2];
+  Lanes w = px[1] * py[0] - py[1] * px[0];
   const unsigned valid = (1u << lanes) - 1;
-  const __m128 zero = _mm_setzero_ps();
-  const unsigned zeros =
-      static_cast<unsigned>(_mm_movemask_ps(_mm_or_ps(
-          _mm_or_ps(_mm_cmpeq_ps(u, zero), _mm_cmpeq_ps(v, zero)), _mm_cmpeq_ps(w, zero)))) &
-      valid;
+  const Lanes zero = Lanes::set1(0.0f);
+  const unsigned zeros = ((u == zero) | (v == zero) | (w == zero)).mask() & valid;
   if (zeros) [[unlikely]] {
     // An edge function rounded to zero: redo those lanes in double, as the scalar test does.
-    alignas(16) float ax[4], ay[4], bx[4], by[4], cx[4], cy[4], uu[4], vv[4], ww[4];
-    _mm_store_ps(ax, px[0]);
-    _mm_store_ps(ay, py[0]);
-    _mm_store_ps(bx, px[1]);
-    _mm_store_ps(by, py[1]);
-    _mm_store_ps(cx, px[2]);
-    _mm_store_ps(cy, py[2]);
-    _mm_store_ps(uu, u);
-    _mm_store_ps(vv, v);
-    _mm_store_ps(ww, w);
-    for (int i = 0; i < 4; ++i) {
+    alignas(32) float ax[kLeafLanes], ay[kLeafLanes], bx[kLeafLanes], by[kLeafLanes],
+        cx[kLeafLanes], cy[kLeafLanes], uu[kLeafLanes], vv[kLeafLanes], ww[kLeafLanes];
+    px[0].store(ax);
+    py[0].store(ay);
+    px[1].store(bx);
+    py[1].store(by);
+    px[2].store(cx);
+    py[2].store(cy);
+    u.store(uu);
+    v.store(vv);
+    w.store(ww);
+    for (int i = 0; i < kLeafLanes; ++i) {
       if (!(zeros >> i & 1)) continue;
       uu[i] = static_cast<float>(double(cx[i]) * double(by[i]) - double(cy[i]) * double(bx[i]));
       vv[i] = static_cast<float>(double(ax[i]) * double(cy[i]) - double(ay[i]) * double(cx[i]));
       ww[i] = static_cast<float>(double(bx[i]) * double(ay[i]) - double(by[i]) * double(ax[i]));
     }
-    u = _mm_load_ps(uu);
-    v = _mm_load_ps(vv);
-    w = _mm_load_ps(ww);
+    u = Lanes::load(uu);
+    v = Lanes::load(vv);
+    w = Lanes::load(ww);
   }
-  const __m128 any_neg =
-      _mm_or_ps(_mm_or_ps(_mm_cmplt_ps(u, zero), _mm_cmplt_ps(v, zero)), _mm_cmplt_ps(w, zero));
-  const __m128 any_pos =
-      _mm_or_ps(_mm_or_ps(_mm_cmpgt_ps(u, zero), _mm_cmpgt_ps(v, zero)), _mm_cmpgt_ps(w, zero));
-  const __m128 det = _mm_add_ps(_mm_add_ps(u, v), w);
-  const __m128 reject = _mm_or_ps(_mm_and_ps(any_neg, any_pos), _mm_cmpeq_ps(det, zero));
-  unsigned mask = valid & ~static_cast<unsigned>(_mm_movemask_ps(reject));
+  const Lanes any_neg = (u < zero) | (v < zero) | (w < zero);
+  const Lanes any_pos = (u > zero) | (v > zero) | (w > zero);
+  const Lanes det = u + v + w;
+  unsigned mask = valid & ~((any_neg & any_pos) | (det == zero)).mask();
   if (!mask) return 0;
 
-  const __m128 az = _mm_mul_ps(r.sz, pz[0]);
-  const __m128 bz = _mm_mul_ps(r.sz, pz[1]);
-  const __m128 cz = _mm_mul_ps(r.sz, pz[2]);
-  const __m128 t_scaled =
-      _mm_add_ps(_mm_add_ps(_mm_mul_ps(u, az), _mm_mul_ps(v, bz)), _mm_mul_ps(w, cz));
+  const Lanes az = r.sz * pz[0];
+  const Lanes bz = r.sz * pz[1];
+  const Lanes cz = r.sz * pz[2];
+  const Lanes t_scaled = u * az + v * bz + w * cz;
   // Multiplying by -1 where det < 0 flips the sign bit exactly, as the scalar test's `sign`.
-  const __m128 sign = _mm_and_ps(det, _mm_set1_ps(-0.0f));
-  const __m128 ts = _mm_xor_ps(t_scaled, sign);
-  const __m128 ds = _mm_xor_ps(det, sign);
-  const __m128 in_range = _mm_and_ps(_mm_cmpgt_ps(ts, _mm_mul_ps(_mm_set1_ps(t_min), ds)),
-                                     _mm_cmplt_ps(ts, _mm_mul_ps(_mm_set1_ps(t_max), ds)));
-  mask &= static_cast<unsigned>(_mm_movemask_ps(in_range));
+  const Lanes sign = det & Lanes::set1(-0.0f);
+  const Lanes ts = t_scaled ^ sign;
+  const Lanes ds = det ^ sign;
+  mask &= ((ts > Lanes::set1(t_min) * ds) & (ts < Lanes::set1(t_max) * ds)).mask();
   if (!mask) return 0;
-  const __m128 inv_det = _mm_div_ps(_mm_set1_ps(1.0f), det);
-  _mm_store_ps(out.t, _mm_mul_ps(t_scaled, inv_det));
-  _mm_store_ps(out.b1, _mm_mul_ps(v, inv_det));
-  _mm_store_ps(out.b2, _mm_mul_ps(w, inv_det));
+  const Lanes inv_det = Lanes::set1(1.0f) / det;
+  (t_scaled * inv_det).store(out.t);
+  (v * inv_det).store(out.b1);
+  (w * inv_det).store(out.b2);
   return mask;
 }
 

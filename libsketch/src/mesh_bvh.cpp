@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "leaf_intersect.h"
-#include "packet_traversal.h"
 #include "prim_ref.h"
 #include "sketch/triangle.h"
 #include "wide_traversal.h"
@@ -82,23 +81,27 @@ struct Closest {
   }
 };
 
-/// Tests the triangles of one leaf, four at a time, keeps the best hit; returns the new
-/// pruning bound.
+/// Tests the triangles of one leaf, detail::kLeafLanes at a time, keeps the best hit; returns the
+/// new pruning bound.
 struct LeafTester {
   const float* vertices;
   const std::uint32_t* ids;
-  const detail::LeafRay lr;
-  const Ray& ray;
+  detail::LeafRay lr;
+  float t_min;
+  float t_max;
   Closest best;
+
+  LeafTester(const float* v, const std::uint32_t* i, const Ray& ray)
+      : vertices(v), ids(i), lr(WatertightRay(ray)), t_min(ray.t_min), t_max(ray.t_max) {}
 
   float operator()(std::uint64_t ref, float bound) {
     const std::uint32_t first = wide_leaf_first(ref);
     const std::uint32_t count = wide_leaf_count(ref);
     const float* base = vertices + std::size_t(9) * first;
-    for (std::uint32_t g = 0; g < count; g += 4) {
-      const int lanes = static_cast<int>(count - g < 4 ? count - g : 4);
+    for (std::uint32_t g = 0; g < count; g += detail::kLeafLanes) {
+      const int lanes = static_cast<int>(std::min<std::uint32_t>(count - g, detail::kLeafLanes));
       detail::LeafHits h;
-      unsigned mask = detail::intersect_leaf4(lr, base, count, g, lanes, ray.t_min, bound, h);
+      unsigned mask = detail::intersect_leaf(lr, base, count, g, lanes, t_min, bound, h);
       while (mask) {
         const int i = __builtin_ctz(mask);
         mask &= mask - 1;
@@ -108,16 +111,28 @@ struct LeafTester {
         best.leaf = ref;
         best.found = true;
       }
-      if (best.found) bound = detail::prune_bound(best.hit.t, ray.t_max);
+      if (best.found) bound = detail::prune_bound(best.hit.t, t_max);
     }
     return bound;
   }
 };
 
+/// Starts loading a leaf's vertices and triangle ids.
+void prefetch_leaf(const float* vertices, const std::uint32_t* ids, std::uint64_t ref) {
+  const std::uint32_t first = wide_leaf_first(ref), count = wide_leaf_count(ref);
+  const char* begin = reinterpret_cast<const char*>(vertices + std::size_t(9) * first);
+  const char* end = reinterpret_cast<const char*>(vertices + std::size_t(9) * (first + count));
+  for (const char* p = begin; p < end; p += 64)
+    _mm_prefetch(p, _MM_HINT_T0);
+  _mm_prefetch(reinterpret_cast<const char*>(end - 1), _MM_HINT_T0);
+  _mm_prefetch(reinterpret_cast<const char*>(ids + first), _MM_HINT_T0);
+}
+
 /// Lays the leaves' vertices out structure-of-arrays (leaf_intersect.h).
-std::vector<float> leaf_vertices(const TriangleMesh& mesh, const WideBvh& wide,
-                                 const std::vector<std::uint32_t>& ids) {
-  std::vector<float> out(9 * ids.size() + detail::kLeafTailPadding, 0.0f);
+std::vector<float, HugePageAllocator<float>> leaf_vertices(const TriangleMesh& mesh,
+                                                           const WideBvh& wide,
+                                                           const std::vector<std::uint32_t>& ids) {
+  std::vector<float, HugePageAllocator<float>> out(9 * ids.size() + detail::kLeafTailPadding, 0.0f);
   for (const WideNode& node : wide.nodes)
     for (std::uint64_t ref : node.child) {
       if (!wide_is_leaf(ref)) continue;
@@ -140,12 +155,10 @@ MeshBvh::MeshBvh(const TriangleMesh& mesh, const Options& options)
   Bvh binary = build_for(mesh, options);
   wide_ = build_wide(binary);
   leaf_vertices_ = leaf_vertices(mesh, wide_, binary.primitive_indices);
+  ids_.assign(binary.primitive_indices.begin(), binary.primitive_indices.end());
   if (options.keep_binary_tree) {
-    ids_ = binary.primitive_indices;
     bvh_ = std::move(binary);
     std::call_once(binary_once_, [] {});
-  } else {
-    ids_ = std::move(binary.primitive_indices);
   }
 }
 
@@ -160,7 +173,7 @@ std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray) const {
 }
 
 std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray, std::uint64_t& hint) const {
-  LeafTester leaf{leaf_vertices_.data(), ids_.data(), detail::LeafRay(WatertightRay(ray)), ray, {}};
+  LeafTester leaf(leaf_vertices_.data(), ids_.data(), ray);
   float bound = ray.t_max;
   std::uint64_t skip = 0;
   if (wide_is_leaf(hint) &&
@@ -168,48 +181,30 @@ std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray, std::uint64_t& hint)
     bound = leaf(hint, bound);
     skip = hint;
   }
-  detail::traverse_wide_closest(wide_, ray, bound, skip, leaf);
+  detail::traverse_wide_closest(wide_, ray, bound, skip, leaf, [&](std::uint64_t ref) {
+    prefetch_leaf(leaf_vertices_.data(), ids_.data(), ref);
+  });
   hint = leaf.best.found ? leaf.best.leaf : 0;
   if (!leaf.best.found) return std::nullopt;
   return leaf.best.hit;
 }
 
 void MeshBvh::closest_hits(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) const {
-  constexpr int kP = detail::kPacketSize;
-  std::size_t i = 0;
-  while (i < rays.size()) {
-    // The run of rays sharing ray i's origin, at most one packet.
-    std::size_t end = i + 1;
-    while (end < rays.size() && end - i < kP && rays[end].origin == rays[i].origin)
-      ++end;
-    const int n = static_cast<int>(end - i);
-    if (n == 1) {
-      out[i] = closest_hit(rays[i]);
-      ++i;
-      continue;
-    }
-    // LeafTester and WideRay have no default constructor: build them in raw storage.
-    alignas(LeafTester) unsigned char tester_storage[kP * sizeof(LeafTester)];
-    alignas(detail::WideRay) unsigned char wray_storage[kP * sizeof(detail::WideRay)];
-    auto* testers = reinterpret_cast<LeafTester*>(tester_storage);
-    auto* wrays = reinterpret_cast<detail::WideRay*>(wray_storage);
-    float bounds[kP];
-    for (int k = 0; k < n; ++k) {
-      const Ray& r = rays[i + k];
-      new (&testers[k])
-          LeafTester{leaf_vertices_.data(), ids_.data(), detail::LeafRay(WatertightRay(r)), r, {}};
-      new (&wrays[k]) detail::WideRay(r);
-      bounds[k] = r.t_max;
-    }
-    detail::traverse_wide_packet(
-        wide_, rays.data() + i, wrays, n, bounds,
-        [&](int k, std::uint64_t ref, float bound) { return testers[k](ref, bound); });
-    for (int k = 0; k < n; ++k) {
-      const Closest& b = testers[k].best;
-      out[i + k] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
-    }
-    i = end;
-  }
+  // LeafTester has no default constructor: the slots' testers live in raw storage.
+  alignas(LeafTester) unsigned char storage[detail::kStreamWidth * sizeof(LeafTester)];
+  auto* testers = reinterpret_cast<LeafTester*>(storage);
+  detail::traverse_wide_closest_stream(
+      wide_, rays.size(),
+      [&](int slot, std::size_t i) -> const Ray& {
+        new (&testers[slot]) LeafTester(leaf_vertices_.data(), ids_.data(), rays[i]);
+        return rays[i];
+      },
+      [&](int slot, std::uint64_t ref, float bound) { return testers[slot](ref, bound); },
+      [&](std::uint64_t ref) { prefetch_leaf(leaf_vertices_.data(), ids_.data(), ref); },
+      [&](int slot, std::size_t i) {
+        const Closest& b = testers[slot].best;
+        out[i] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
+      });
 }
 
 bool MeshBvh::any_hit(const Ray& ray) const {
@@ -218,10 +213,10 @@ bool MeshBvh::any_hit(const Ray& ray) const {
     const std::uint32_t first = wide_leaf_first(ref);
     const std::uint32_t count = wide_leaf_count(ref);
     const float* base = leaf_vertices_.data() + std::size_t(9) * first;
-    for (std::uint32_t g = 0; g < count; g += 4) {
-      const int lanes = static_cast<int>(count - g < 4 ? count - g : 4);
+    for (std::uint32_t g = 0; g < count; g += detail::kLeafLanes) {
+      const int lanes = static_cast<int>(std::min<std::uint32_t>(count - g, detail::kLeafLanes));
       detail::LeafHits h;
-      if (detail::intersect_leaf4(lr, base, count, g, lanes, ray.t_min, ray.t_max, h)) return true;
+      if (detail::intersect_leaf(lr, base, count, g, lanes, ray.t_min, ray.t_max, h)) return true;
     }
     return false;
   });

@@ -6,6 +6,7 @@
 #include <immintrin.h>
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 
 #include "sketch/bbox.h"
@@ -15,61 +16,77 @@
 namespace sketch::detail {
 
 /// A ray prepared for wide box tests: origin, inverse direction (and grown for the far plane),
-/// and which bounds row is the near / far plane on each axis.
+/// and which bounds row is the near / far plane on each axis, as byte offsets into a node.
 struct WideRay {
+  WideRay() = default;
   float origin[3];
   float inv[3];
   float inv_far[3];
-  int near_row[3];
-  int far_row[3];
+  std::uint32_t near_row[3];  ///< byte offset of the near plane's row in WideNode::bounds
+  std::uint32_t far_row[3];
   explicit WideRay(const Ray& ray) {
+    constexpr std::uint32_t row_bytes = sizeof(float) * kWideArity;
     for (int a = 0; a < 3; ++a) {
       origin[a] = ray.origin[a];
       inv[a] = 1.0f / ray.direction[a];
       inv_far[a] = inv[a] * kSlabFarGrowth;
       const bool negative = std::signbit(ray.direction[a]);
-      near_row[a] = negative ? 3 + a : a;
-      far_row[a] = negative ? a : 3 + a;
+      near_row[a] = row_bytes * static_cast<std::uint32_t>(negative ? 3 + a : a);
+      far_row[a] = row_bytes * static_cast<std::uint32_t>(negative ? a : 3 + a);
     }
   }
 };
 
+// The entry and exit distances are reduced as max(max(x, y), max(z, t_min)) (and likewise
+// min): two dependent steps instead of three, which matters because a traversal is one long
+// chain of dependent node tests. max/min return their second operand when either is NaN
+// (0 * inf on a slab the ray runs along, exactly on its plane), so a NaN slab drops at most its
+// own pair's contribution: the test can only keep more boxes than slab_test, never fewer, and
+// the closest hit does not depend on which extra boxes are visited.
+
 /// Bit s set when the ray enters child s's box with t in [t_min, t_max]; t_near[s] is where.
 inline unsigned intersect_children(const WideNode& node, const WideRay& r, float t_min, float t_max,
                                    float* t_near) {
+  const char* rows = reinterpret_cast<const char*>(node.bounds);
 #if defined(__AVX__)
-  __m256 tn = _mm256_set1_ps(t_min);
-  __m256 tf = _mm256_set1_ps(t_max);
-  for (int a = 0; a < 3; ++a) {
-    const __m256 o = _mm256_set1_ps(r.origin[a]);
-    const __m256 t0 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[r.near_row[a]]), o),
-                                    _mm256_set1_ps(r.inv[a]));
-    const __m256 t1 = _mm256_mul_ps(_mm256_sub_ps(_mm256_load_ps(node.bounds[r.far_row[a]]), o),
-                                    _mm256_set1_ps(r.inv_far[a]));
-    // max/min return their second operand when the first is NaN (0 * inf on a slab the ray
-    // runs along): the slab then does not cull, as in slab_test.
-    tn = _mm256_max_ps(t0, tn);
-    tf = _mm256_min_ps(t1, tf);
-  }
+  auto row = [&](std::uint32_t off) {
+    return _mm256_load_ps(reinterpret_cast<const float*>(rows + off));
+  };
+  auto near = [&](int a) {
+    return _mm256_mul_ps(_mm256_sub_ps(row(r.near_row[a]), _mm256_set1_ps(r.origin[a])),
+                         _mm256_set1_ps(r.inv[a]));
+  };
+  auto far = [&](int a) {
+    return _mm256_mul_ps(_mm256_sub_ps(row(r.far_row[a]), _mm256_set1_ps(r.origin[a])),
+                         _mm256_set1_ps(r.inv_far[a]));
+  };
+  const __m256 tn =
+      _mm256_max_ps(_mm256_max_ps(near(0), near(1)), _mm256_max_ps(near(2), _mm256_set1_ps(t_min)));
+  const __m256 tf =
+      _mm256_min_ps(_mm256_min_ps(far(0), far(1)), _mm256_min_ps(far(2), _mm256_set1_ps(t_max)));
   _mm256_storeu_ps(t_near, tn);
   return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(tn, tf, _CMP_LE_OQ)));
 #else
   unsigned mask = 0;
   for (int half = 0; half < 2; ++half) {
-    const int off = 4 * half;
-    __m128 tn = _mm_set1_ps(t_min);
-    __m128 tf = _mm_set1_ps(t_max);
-    for (int a = 0; a < 3; ++a) {
-      const __m128 o = _mm_set1_ps(r.origin[a]);
-      const __m128 t0 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[r.near_row[a]] + off), o),
-                                   _mm_set1_ps(r.inv[a]));
-      const __m128 t1 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(node.bounds[r.far_row[a]] + off), o),
-                                   _mm_set1_ps(r.inv_far[a]));
-      tn = _mm_max_ps(t0, tn);
-      tf = _mm_min_ps(t1, tf);
-    }
-    _mm_storeu_ps(t_near + off, tn);
-    mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(tn, tf))) << off;
+    const std::uint32_t off = 16 * half;
+    auto row = [&](std::uint32_t o) {
+      return _mm_load_ps(reinterpret_cast<const float*>(rows + o + off));
+    };
+    auto near = [&](int a) {
+      return _mm_mul_ps(_mm_sub_ps(row(r.near_row[a]), _mm_set1_ps(r.origin[a])),
+                        _mm_set1_ps(r.inv[a]));
+    };
+    auto far = [&](int a) {
+      return _mm_mul_ps(_mm_sub_ps(row(r.far_row[a]), _mm_set1_ps(r.origin[a])),
+                        _mm_set1_ps(r.inv_far[a]));
+    };
+    const __m128 tn =
+        _mm_max_ps(_mm_max_ps(near(0), near(1)), _mm_max_ps(near(2), _mm_set1_ps(t_min)));
+    const __m128 tf =
+        _mm_min_ps(_mm_min_ps(far(0), far(1)), _mm_min_ps(far(2), _mm_set1_ps(t_max)));
+    _mm_storeu_ps(t_near + 4 * half, tn);
+    mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(tn, tf))) << (4 * half);
   }
   return mask;
 #endif
@@ -94,59 +111,193 @@ inline void prefetch(const WideBvh& bvh, std::uint64_t ref) {
     _mm_prefetch(p + 64 * line, _MM_HINT_T0);
 }
 
-/// Closest-hit traversal, near child first. `leaf(ref, bound)` tests a leaf and returns the new
-/// pruning bound. `skip` is a leaf reference already tested by the caller (0: none).
-template <typename LeafFn>
-void traverse_wide_closest(const WideBvh& bvh, const Ray& ray, float bound, std::uint64_t skip,
-                           LeafFn&& leaf) {
-  if (bvh.nodes.empty()) return;
-  const WideRay r(ray);
+/// A key that orders children by entry distance (any float, by its bits made monotonic), with the
+/// slot in the low bits.
+inline std::uint64_t sort_key(float t, int slot) {
+  std::uint32_t bits;
+  __builtin_memcpy(&bits, &t, sizeof bits);
+  bits ^= (bits >> 31) != 0 ? 0xffffffffu : 0x80000000u;
+  return std::uint64_t(bits) << 32 | static_cast<std::uint32_t>(slot);
+}
+
+/// One ray's closest-hit traversal, near child first, as a state that advances one node or leaf
+/// per step(): a single ray runs its steps back to back (traverse_wide_closest), a stream of
+/// rays interleaves the steps of several (traverse_wide_closest_stream), so that the chain of
+/// dependent loads and box tests of one ray overlaps the others'.
+class ClosestWalk {
+ public:
+  ClosestWalk() = default;
+  /// `bound`: the pruning bound to start with (ray.t_max, or less after a hint); `skip`: a
+  /// leaf reference already tested by the caller (0: none).
+  ClosestWalk(const Ray& ray, float bound, std::uint64_t skip) { reset(ray, bound, skip); }
+
+  /// Starts over at the root for `ray`.
+  void reset(const Ray& ray, float bound, std::uint64_t skip) {
+    r_ = WideRay(ray);
+    t_min_ = ray.t_min;
+    bound_ = bound;
+    skip_ = skip;
+    ref_ = 0;
+    have_ref_ = true;
+    top_ = 0;
+  }
+
+  float bound() const { return bound_; }
+
+  /// Visits the next node or leaf; `leaf(ref, bound)` tests a leaf and returns the new pruning
+  /// bound. With `kAhead`, the next node or leaf is prefetched at the end of the step
+  /// (`prefetch_leaf(ref)` for a leaf), for a caller that has other work to do before the next
+  /// step. False when the traversal is over.
+  template <bool kAhead = false, typename LeafFn, typename PrefetchLeafFn = void (*)(std::uint64_t)>
+  bool step(const WideBvh& bvh, LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf = nullptr) {
+    if (!have_ref_) {
+      do {
+        if (top_ == 0) return false;
+        --top_;
+      } while (stack_[top_].t > bound_);
+      ref_ = stack_[top_].ref;
+      have_ref_ = true;
+    }
+    if (wide_is_leaf(ref_)) {
+      if (ref_ != skip_) bound_ = leaf(ref_, bound_);
+      have_ref_ = false;
+      return true;
+    }
+    const WideNode& node = bvh.nodes[ref_];
+    alignas(32) float tn[kWideArity];
+    unsigned mask = intersect_children(node, r_, t_min_, bound_, tn);
+    if (mask == 0) {
+      have_ref_ = false;
+      return true;
+    }
+    int s = __builtin_ctz(mask);
+    mask &= mask - 1;
+    if (mask == 0) {  // one child: go straight on
+      ref_ = node.child[s];
+      if constexpr (kAhead) ahead(bvh, prefetch_leaf);
+      return true;
+    }
+    const int s2 = __builtin_ctz(mask);
+    mask &= mask - 1;
+    if (mask == 0) {  // two (the common case): push the farther, go to the nearer
+      const bool second_nearer = tn[s2] < tn[s];
+      const int near_slot = second_nearer ? s2 : s, far_slot = second_nearer ? s : s2;
+      push(bvh, node.child[far_slot], tn[far_slot]);
+      ref_ = node.child[near_slot];
+      if constexpr (kAhead) ahead(bvh, prefetch_leaf);
+      return true;
+    }
+    // More: sort (entry distance, slot) keys in descending order, push all but the nearest.
+    std::uint64_t keys[kWideArity];
+    int n = 0;
+    keys[n++] = sort_key(tn[s], s);
+    keys[n++] = sort_key(tn[s2], s2);
+    while (mask) {
+      s = __builtin_ctz(mask);
+      mask &= mask - 1;
+      keys[n++] = sort_key(tn[s], s);
+    }
+    for (int i = 1; i < n; ++i) {
+      const std::uint64_t k = keys[i];
+      int j = i;
+      for (; j > 0 && keys[j - 1] < k; --j)
+        keys[j] = keys[j - 1];
+      keys[j] = k;
+    }
+    for (int i = 0; i < n - 1; ++i) {
+      const int slot = static_cast<int>(keys[i] & 7);
+      push(bvh, node.child[slot], tn[slot]);
+    }
+    ref_ = node.child[keys[n - 1] & 7];
+    if constexpr (kAhead) ahead(bvh, prefetch_leaf);
+    return true;
+  }
+
+ private:
   struct Entry {
     std::uint64_t ref;
     float t;
   };
-  Entry stack[8 * 64];
-  int top = 0;
-  stack[top++] = {0, ray.t_min};
-  alignas(32) float tn[kWideArity];
-  while (top > 0) {
-    const Entry e = stack[--top];
-    if (e.t > bound) continue;
-    std::uint64_t ref = e.ref;
-    for (;;) {
-      if (wide_is_leaf(ref)) {
-        if (ref != skip) bound = leaf(ref, bound);
-        break;
-      }
-      const WideNode& node = bvh.nodes[ref];
-      unsigned mask = intersect_children(node, r, ray.t_min, bound, tn);
-      if (mask == 0) break;
-      int s = __builtin_ctz(mask);
-      mask &= mask - 1;
-      if (mask == 0) {  // one child: go straight on
-        ref = node.child[s];
+  void push(const WideBvh& bvh, std::uint64_t ref, float t) {
+    stack_[top_++] = {ref, t};
+    prefetch(bvh, ref);
+  }
+  template <typename PrefetchLeafFn>
+  void ahead(const WideBvh& bvh, PrefetchLeafFn& prefetch_leaf) const {
+    if (wide_is_leaf(ref_))
+      prefetch_leaf(ref_);
+    else
+      prefetch(bvh, ref_);
+  }
+
+  WideRay r_;
+  float t_min_ = 0;
+  float bound_ = 0;
+  std::uint64_t skip_ = 0;
+  std::uint64_t ref_ = 0;  // the node or leaf to visit next, when have_ref_
+  bool have_ref_ = true;   // starts at the root, nodes[0]
+  int top_ = 0;
+  // The builders bound the binary tree's depth (bvh_builder.cpp), and a wide node pushes at
+  // most seven children per level.
+  Entry stack_[8 * 64];
+};
+
+/// Closest-hit traversal of one ray (see ClosestWalk for the arguments). Prefetching the next
+/// node or leaf at the end of each step was measured faster even for one ray.
+template <typename LeafFn, typename PrefetchLeafFn>
+void traverse_wide_closest(const WideBvh& bvh, const Ray& ray, float bound, std::uint64_t skip,
+                           LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf) {
+  if (bvh.nodes.empty()) return;
+  ClosestWalk walk(ray, bound, skip);
+  while (walk.template step<true>(bvh, leaf, prefetch_leaf)) {
+  }
+}
+
+/// Rays traced kStreamWidth at a time with their steps interleaved. Slot k takes the k-th
+/// of kStreamWidth equal runs of the rays, in order: coherent rays (a stroke's samples) stay
+/// coherent within a slot, while the slots are far enough apart that their cache misses overlap
+/// instead of waiting on the same lines. `start(slot, i)` prepares ray i in `slot` and returns it;
+/// `leaf(slot, ref, bound)` tests a leaf for the ray in `slot`; `finish(slot, i)` is called when
+/// ray i's traversal is over; `prefetch_leaf(ref)` starts loading a leaf's data. Each step
+/// prefetches what the slot visits next, so the load is under way while the other slots take their
+/// steps. Each answer is the single-ray traversal's.
+inline constexpr int kStreamWidth = 8;
+
+template <typename StartFn, typename LeafFn, typename PrefetchLeafFn, typename FinishFn>
+void traverse_wide_closest_stream(const WideBvh& bvh, std::size_t count, StartFn&& start,
+                                  LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf,
+                                  FinishFn&& finish) {
+  if (bvh.nodes.empty()) {
+    for (std::size_t i = 0; i < count; ++i) {
+      start(0, i);
+      finish(0, i);
+    }
+    return;
+  }
+  ClosestWalk walks[kStreamWidth];
+  std::size_t next[kStreamWidth], end[kStreamWidth];
+  unsigned active = 0;
+  for (int k = 0; k < kStreamWidth; ++k) {
+    next[k] = count * k / kStreamWidth;
+    end[k] = count * (k + 1) / kStreamWidth;
+    if (next[k] == end[k]) continue;
+    const Ray& ray = start(k, next[k]);
+    walks[k].reset(ray, ray.t_max, 0);
+    active |= 1u << k;
+  }
+  while (active) {
+    for (unsigned m = active; m; m &= m - 1) {
+      const int k = __builtin_ctz(m);
+      if (walks[k].template step<true>(
+              bvh, [&](std::uint64_t ref, float b) { return leaf(k, ref, b); }, prefetch_leaf))
         continue;
+      finish(k, next[k]);
+      if (++next[k] < end[k]) {
+        const Ray& ray = start(k, next[k]);
+        walks[k].reset(ray, ray.t_max, 0);
+      } else {
+        active &= ~(1u << k);
       }
-      // Several: sort by entry distance, push all but the nearest far-to-near, go to the nearest.
-      Entry hits[kWideArity];
-      int n = 0;
-      hits[n++] = {node.child[s], tn[s]};
-      while (mask) {
-        s = __builtin_ctz(mask);
-        mask &= mask - 1;
-        Entry x{node.child[s], tn[s]};
-        int i = n++;
-        while (i > 0 && hits[i - 1].t < x.t) {  // descending order
-          hits[i] = hits[i - 1];
-          --i;
-        }
-        hits[i] = x;
-      }
-      for (int i = 0; i < n - 1; ++i) {
-        stack[top++] = hits[i];
-        prefetch(bvh, hits[i].ref);
-      }
-      ref = hits[n - 1].ref;
     }
   }
 }

@@ -154,7 +154,7 @@ TEST(WideBvh, SameTreeAtAnyThreadCount) {
   EXPECT_EQ(c.bvh().primitive_indices, a.bvh().primitive_indices);
 }
 
-TEST(StrokeCaster, EqualsPlainClosestHitAsDoPackets) {
+TEST(StrokeCaster, EqualsPlainClosestHitAsDoesTheStream) {
   const TriangleMesh sphere = uv_sphere(96, 192, 1.0f);
   const TriangleMesh g = grid(48);
   for (const TriangleMesh* mesh : {&sphere, &g}) {
@@ -173,17 +173,40 @@ TEST(StrokeCaster, EqualsPlainClosestHitAsDoPackets) {
       rays.push_back(r);  // no shared origin
 
     StrokeCaster one_by_one(mb);
-    StrokeCaster packets(mb);
-    std::vector<std::optional<MeshHit>> batch(rays.size()), packed(rays.size());
-    packets.cast(rays, batch);
-    mb.closest_hits(rays, packed);
+    StrokeCaster caster(mb);
+    std::vector<std::optional<MeshHit>> batch(rays.size()), streamed(rays.size());
+    caster.cast(rays, batch);
+    mb.closest_hits(rays, streamed);
     for (int i = 0; i < static_cast<int>(rays.size()); ++i) {
       const auto plain = mb.closest_hit(rays[i]);
       expect_same(one_by_one.cast(rays[i]), plain, i);
       expect_same(batch[i], plain, i);
-      expect_same(packed[i], plain, i);
+      expect_same(streamed[i], plain, i);
     }
   }
+}
+
+TEST(MeshBvh, StreamOfAnyLengthEqualsOneByOne) {
+  // Fewer rays than the stream has slots, one more than a multiple, and so on: every ray is
+  // answered once, in its own place.
+  const TriangleMesh sphere = uv_sphere(24, 48, 1.0f);
+  const MeshBvh mb(sphere);
+  const std::vector<Ray> all = random_rays(40, 5);
+  for (std::size_t n : {0u, 1u, 3u, 7u, 8u, 9u, 17u, 40u}) {
+    const std::span<const Ray> rays(all.data(), n);
+    std::vector<std::optional<MeshHit>> out(n + 1, MeshHit{-7.0f, 12345, 0, 0});
+    mb.closest_hits(rays, out);
+    for (std::size_t i = 0; i < n; ++i)
+      expect_same(out[i], mb.closest_hit(rays[i]), static_cast<int>(i));
+    ASSERT_TRUE(out[n].has_value());  // past the rays: untouched
+    EXPECT_EQ(out[n]->triangle, 12345u);
+  }
+  const TriangleMesh empty;
+  const MeshBvh none(empty);
+  std::vector<std::optional<MeshHit>> out(3, MeshHit{1, 1, 0, 0});
+  none.closest_hits(std::span<const Ray>(all.data(), 3), out);
+  for (const auto& h : out)
+    EXPECT_FALSE(h.has_value());
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "sketch/bvh.h"
 #include "sketch/bvh_builder.h"
+#include "sketch/huge_page_allocator.h"
 #include "sketch/mesh.h"
 #include "sketch/ray.h"
 #include "sketch/wide_bvh.h"
@@ -61,9 +62,10 @@ class MeshBvh {
   /// earlier hit (see StrokeCaster): that leaf is tested first and a hit there bounds the
   /// search. On return `hint` is the leaf of this hit (0 after a miss).
   std::optional<MeshHit> closest_hit(const Ray& ray, std::uint64_t& hint) const;
-  /// closest_hit of each ray, in order (out.size() >= rays.size()). Runs of consecutive rays
-  /// from one origin (a stroke, a camera's rays) are traced together in packets of eight,
-  /// which fetches each node once per packet; other rays are traced one by one.
+  /// closest_hit of each ray, in order (out.size() >= rays.size()), faster than one call per
+  /// ray: eight rays are traced at once with their traversal steps interleaved, and each step
+  /// prefetches the node or leaf its ray visits next, so the cache misses of the eight overlap
+  /// instead of each ray waiting on its own chain of dependent loads.
   void closest_hits(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) const;
   /// True if anything is hit with t in (ray.t_min, ray.t_max).
   bool any_hit(const Ray& ray) const;
@@ -83,9 +85,10 @@ class MeshBvh {
   const TriangleMesh* mesh_;
   Options options_;
   WideBvh wide_;
-  std::vector<std::uint32_t> ids_;  ///< triangle id of each leaf slot
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>>
+      ids_;  ///< triangle id of each leaf slot
   /// Vertices in leaf order, each leaf structure-of-arrays (see src/leaf_intersect.h).
-  std::vector<float> leaf_vertices_;
+  std::vector<float, HugePageAllocator<float>> leaf_vertices_;
   mutable std::once_flag binary_once_;
   mutable Bvh bvh_;
 };

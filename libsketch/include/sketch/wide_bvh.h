@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sketch/bvh.h"
+#include "sketch/huge_page_allocator.h"
 
 namespace sketch {
 
@@ -41,7 +42,7 @@ inline constexpr std::uint64_t wide_leaf_ref(std::uint32_t first, std::uint32_t 
 }
 
 struct WideBvh {
-  std::vector<WideNode> nodes;
+  std::vector<WideNode, HugePageAllocator<WideNode>> nodes;
 
   bool empty() const { return nodes.empty(); }
   std::size_t bytes() const { return nodes.size() * sizeof(WideNode); }
