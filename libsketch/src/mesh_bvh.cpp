@@ -73,7 +73,7 @@ Bvh build_for(const TriangleMesh& mesh, const MeshBvh::Options& options) {
 /// The closest hit so far, ordered by (t, triangle id).
 struct Closest {
   MeshHit hit{0, 0, 0, 0};
-  std::uint64_t leaf = 0;
+  std::uint32_t leaf = 0;
   bool found = false;
 
   bool improves(float t, std::uint32_t k) const {
@@ -94,7 +94,7 @@ struct LeafTester {
   LeafTester(const float* v, const std::uint32_t* i, const Ray& ray)
       : vertices(v), ids(i), lr(WatertightRay(ray)), t_min(ray.t_min), t_max(ray.t_max) {}
 
-  float operator()(std::uint64_t ref, float bound) {
+  float operator()(std::uint32_t ref, float bound) {
     const std::uint32_t first = wide_leaf_first(ref);
     const std::uint32_t count = wide_leaf_count(ref);
     const float* base = vertices + std::size_t(9) * first;
@@ -118,7 +118,7 @@ struct LeafTester {
 };
 
 /// Starts loading a leaf's vertices and triangle ids.
-void prefetch_leaf(const float* vertices, const std::uint32_t* ids, std::uint64_t ref) {
+void prefetch_leaf(const float* vertices, const std::uint32_t* ids, std::uint32_t ref) {
   const std::uint32_t first = wide_leaf_first(ref), count = wide_leaf_count(ref);
   const char* begin = reinterpret_cast<const char*>(vertices + std::size_t(9) * first);
   const char* end = reinterpret_cast<const char*>(vertices + std::size_t(9) * (first + count));
@@ -134,8 +134,9 @@ std::vector<float, HugePageAllocator<float>> leaf_vertices(const TriangleMesh& m
                                                            const std::vector<std::uint32_t>& ids) {
   std::vector<float, HugePageAllocator<float>> out(9 * ids.size() + detail::kLeafTailPadding, 0.0f);
   for (const WideNode& node : wide.nodes)
-    for (std::uint64_t ref : node.child) {
-      if (!wide_is_leaf(ref)) continue;
+    for (int slot = 0; slot < kWideArity; ++slot) {
+      const std::uint32_t ref = node.child[slot];
+      if (!(node.valid >> slot & 1) || !wide_is_leaf(ref)) continue;
       const std::uint32_t first = wide_leaf_first(ref), count = wide_leaf_count(ref);
       float* base = out.data() + std::size_t(9) * first;
       for (std::uint32_t i = 0; i < count; ++i) {
@@ -175,13 +176,15 @@ std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray) const {
 std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray, std::uint64_t& hint) const {
   LeafTester leaf(leaf_vertices_.data(), ids_.data(), ray);
   float bound = ray.t_max;
-  std::uint64_t skip = 0;
-  if (wide_is_leaf(hint) &&
-      std::uint64_t(wide_leaf_first(hint)) + wide_leaf_count(hint) <= ids_.size()) {
-    bound = leaf(hint, bound);
-    skip = hint;
+  std::uint32_t skip = 0;
+  // A hint is a leaf reference from an earlier call (anything else is ignored).
+  const auto h = static_cast<std::uint32_t>(hint);
+  if (hint == h && wide_is_leaf(h) &&
+      std::uint64_t(wide_leaf_first(h)) + wide_leaf_count(h) <= ids_.size()) {
+    bound = leaf(h, bound);
+    skip = h;
   }
-  detail::traverse_wide_closest(wide_, ray, bound, skip, leaf, [&](std::uint64_t ref) {
+  detail::traverse_wide_closest(wide_, ray, bound, skip, leaf, [&](std::uint32_t ref) {
     prefetch_leaf(leaf_vertices_.data(), ids_.data(), ref);
   });
   hint = leaf.best.found ? leaf.best.leaf : 0;
@@ -199,8 +202,8 @@ void MeshBvh::closest_hits(std::span<const Ray> rays, std::span<std::optional<Me
         new (&testers[slot]) LeafTester(leaf_vertices_.data(), ids_.data(), rays[i]);
         return rays[i];
       },
-      [&](int slot, std::uint64_t ref, float bound) { return testers[slot](ref, bound); },
-      [&](std::uint64_t ref) { prefetch_leaf(leaf_vertices_.data(), ids_.data(), ref); },
+      [&](int slot, std::uint32_t ref, float bound) { return testers[slot](ref, bound); },
+      [&](std::uint32_t ref) { prefetch_leaf(leaf_vertices_.data(), ids_.data(), ref); },
       [&](int slot, std::size_t i) {
         const Closest& b = testers[slot].best;
         out[i] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
@@ -209,7 +212,7 @@ void MeshBvh::closest_hits(std::span<const Ray> rays, std::span<std::optional<Me
 
 bool MeshBvh::any_hit(const Ray& ray) const {
   const detail::LeafRay lr{WatertightRay(ray)};
-  return detail::traverse_wide_any(wide_, ray, [&](std::uint64_t ref) {
+  return detail::traverse_wide_any(wide_, ray, [&](std::uint32_t ref) {
     const std::uint32_t first = wide_leaf_first(ref);
     const std::uint32_t count = wide_leaf_count(ref);
     const float* base = leaf_vertices_.data() + std::size_t(9) * first;

@@ -1,6 +1,7 @@
 // Internal: one ray against the eight child boxes of a WideNode, and the closest-hit and any-hit
 // traversals of a WideBvh. AVX when the library is compiled for it (SKETCH_SIMD=avx2), two SSE
-// halves otherwise; both compute the same conservative slab test as slab_test() in bbox.h.
+// halves otherwise; both decode the quantized planes exactly as WideNode::plane does and then
+// compute the same conservative slab test as slab_test() in bbox.h on the decoded boxes.
 #pragma once
 
 #include <immintrin.h>
@@ -8,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "sketch/bbox.h"
 #include "sketch/ray.h"
@@ -16,16 +18,16 @@
 namespace sketch::detail {
 
 /// A ray prepared for wide box tests: origin, inverse direction (and grown for the far plane),
-/// and which bounds row is the near / far plane on each axis, as byte offsets into a node.
+/// and which plane row is the near / far plane on each axis, as byte offsets into WideNode::q.
 struct WideRay {
   WideRay() = default;
   float origin[3];
   float inv[3];
   float inv_far[3];
-  std::uint32_t near_row[3];  ///< byte offset of the near plane's row in WideNode::bounds
+  std::uint32_t near_row[3];  ///< byte offset of the near plane's row in WideNode::q
   std::uint32_t far_row[3];
   explicit WideRay(const Ray& ray) {
-    constexpr std::uint32_t row_bytes = sizeof(float) * kWideArity;
+    constexpr std::uint32_t row_bytes = kWideArity;
     for (int a = 0; a < 3; ++a) {
       origin[a] = ray.origin[a];
       inv[a] = 1.0f / ray.direction[a];
@@ -47,17 +49,24 @@ struct WideRay {
 /// Bit s set when the ray enters child s's box with t in [t_min, t_max]; t_near[s] is where.
 inline unsigned intersect_children(const WideNode& node, const WideRay& r, float t_min, float t_max,
                                    float* t_near) {
-  const char* rows = reinterpret_cast<const char*>(node.bounds);
+  const unsigned char* rows = &node.q[0][0];
+  // spacing(a) as a float from its exponent bits, as WideNode::spacing.
+  auto spacing_bits = [&](int a) {
+    return static_cast<int>(std::uint32_t(node.exponent[a]) << 23);
+  };
 #if defined(__AVX__)
-  auto row = [&](std::uint32_t off) {
-    return _mm256_load_ps(reinterpret_cast<const float*>(rows + off));
+  auto plane = [&](std::uint32_t off, int a) {
+    const __m256 q = _mm256_cvtepi32_ps(
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(rows + off))));
+    const __m256 sp = _mm256_castsi256_ps(_mm256_set1_epi32(spacing_bits(a)));
+    return _mm256_add_ps(_mm256_set1_ps(node.origin[a]), _mm256_mul_ps(q, sp));
   };
   auto near = [&](int a) {
-    return _mm256_mul_ps(_mm256_sub_ps(row(r.near_row[a]), _mm256_set1_ps(r.origin[a])),
+    return _mm256_mul_ps(_mm256_sub_ps(plane(r.near_row[a], a), _mm256_set1_ps(r.origin[a])),
                          _mm256_set1_ps(r.inv[a]));
   };
   auto far = [&](int a) {
-    return _mm256_mul_ps(_mm256_sub_ps(row(r.far_row[a]), _mm256_set1_ps(r.origin[a])),
+    return _mm256_mul_ps(_mm256_sub_ps(plane(r.far_row[a], a), _mm256_set1_ps(r.origin[a])),
                          _mm256_set1_ps(r.inv_far[a]));
   };
   const __m256 tn =
@@ -65,31 +74,35 @@ inline unsigned intersect_children(const WideNode& node, const WideRay& r, float
   const __m256 tf =
       _mm256_min_ps(_mm256_min_ps(far(0), far(1)), _mm256_min_ps(far(2), _mm256_set1_ps(t_max)));
   _mm256_storeu_ps(t_near, tn);
-  return static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(tn, tf, _CMP_LE_OQ)));
+  const auto mask = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(tn, tf, _CMP_LE_OQ)));
 #else
   unsigned mask = 0;
   for (int half = 0; half < 2; ++half) {
-    const std::uint32_t off = 16 * half;
-    auto row = [&](std::uint32_t o) {
-      return _mm_load_ps(reinterpret_cast<const float*>(rows + o + off));
+    const std::uint32_t off = 4 * half;
+    auto plane = [&](std::uint32_t o, int a) {
+      std::int32_t four;
+      std::memcpy(&four, rows + o + off, sizeof four);
+      const __m128 q = _mm_cvtepi32_ps(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(four)));
+      const __m128 sp = _mm_castsi128_ps(_mm_set1_epi32(spacing_bits(a)));
+      return _mm_add_ps(_mm_set1_ps(node.origin[a]), _mm_mul_ps(q, sp));
     };
     auto near = [&](int a) {
-      return _mm_mul_ps(_mm_sub_ps(row(r.near_row[a]), _mm_set1_ps(r.origin[a])),
+      return _mm_mul_ps(_mm_sub_ps(plane(r.near_row[a], a), _mm_set1_ps(r.origin[a])),
                         _mm_set1_ps(r.inv[a]));
     };
     auto far = [&](int a) {
-      return _mm_mul_ps(_mm_sub_ps(row(r.far_row[a]), _mm_set1_ps(r.origin[a])),
+      return _mm_mul_ps(_mm_sub_ps(plane(r.far_row[a], a), _mm_set1_ps(r.origin[a])),
                         _mm_set1_ps(r.inv_far[a]));
     };
     const __m128 tn =
         _mm_max_ps(_mm_max_ps(near(0), near(1)), _mm_max_ps(near(2), _mm_set1_ps(t_min)));
     const __m128 tf =
         _mm_min_ps(_mm_min_ps(far(0), far(1)), _mm_min_ps(far(2), _mm_set1_ps(t_max)));
-    _mm_storeu_ps(t_near + 4 * half, tn);
-    mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(tn, tf))) << (4 * half);
+    _mm_storeu_ps(t_near + off, tn);
+    mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(tn, tf))) << off;
   }
-  return mask;
 #endif
+  return mask & node.valid;
 }
 
 /// Relative slack on the pruning bound: boxes and triangles are pruned only beyond
@@ -103,12 +116,12 @@ inline float prune_bound(float best_t, float ray_t_max) {
   return b < ray_t_max ? b : ray_t_max;
 }
 
-/// Starts loading a pushed child's node (all four cache lines) while the nearer one is visited.
-inline void prefetch(const WideBvh& bvh, std::uint64_t ref) {
+/// Starts loading a pushed child's node (both its cache lines) while the nearer one is visited.
+inline void prefetch(const WideBvh& bvh, std::uint32_t ref) {
   if (wide_is_leaf(ref)) return;
   const char* p = reinterpret_cast<const char*>(bvh.nodes.data() + ref);
-  for (int line = 0; line < 4; ++line)
-    _mm_prefetch(p + 64 * line, _MM_HINT_T0);
+  _mm_prefetch(p, _MM_HINT_T0);
+  _mm_prefetch(p + sizeof(WideNode) - 1, _MM_HINT_T0);
 }
 
 /// A key that orders children by entry distance (any float, by its bits made monotonic), with the
@@ -129,10 +142,10 @@ class ClosestWalk {
   ClosestWalk() = default;
   /// `bound`: the pruning bound to start with (ray.t_max, or less after a hint); `skip`: a
   /// leaf reference already tested by the caller (0: none).
-  ClosestWalk(const Ray& ray, float bound, std::uint64_t skip) { reset(ray, bound, skip); }
+  ClosestWalk(const Ray& ray, float bound, std::uint32_t skip) { reset(ray, bound, skip); }
 
   /// Starts over at the root for `ray`.
-  void reset(const Ray& ray, float bound, std::uint64_t skip) {
+  void reset(const Ray& ray, float bound, std::uint32_t skip) {
     r_ = WideRay(ray);
     t_min_ = ray.t_min;
     bound_ = bound;
@@ -148,7 +161,7 @@ class ClosestWalk {
   /// bound. With `kAhead`, the next node or leaf is prefetched at the end of the step
   /// (`prefetch_leaf(ref)` for a leaf), for a caller that has other work to do before the next
   /// step. False when the traversal is over.
-  template <bool kAhead = false, typename LeafFn, typename PrefetchLeafFn = void (*)(std::uint64_t)>
+  template <bool kAhead = false, typename LeafFn, typename PrefetchLeafFn = void (*)(std::uint32_t)>
   bool step(const WideBvh& bvh, LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf = nullptr) {
     if (!have_ref_) {
       do {
@@ -215,10 +228,10 @@ class ClosestWalk {
 
  private:
   struct Entry {
-    std::uint64_t ref;
+    std::uint32_t ref;
     float t;
   };
-  void push(const WideBvh& bvh, std::uint64_t ref, float t) {
+  void push(const WideBvh& bvh, std::uint32_t ref, float t) {
     stack_[top_++] = {ref, t};
     prefetch(bvh, ref);
   }
@@ -233,8 +246,8 @@ class ClosestWalk {
   WideRay r_;
   float t_min_ = 0;
   float bound_ = 0;
-  std::uint64_t skip_ = 0;
-  std::uint64_t ref_ = 0;  // the node or leaf to visit next, when have_ref_
+  std::uint32_t skip_ = 0;
+  std::uint32_t ref_ = 0;  // the node or leaf to visit next, when have_ref_
   bool have_ref_ = true;   // starts at the root, nodes[0]
   int top_ = 0;
   // The builders bound the binary tree's depth (bvh_builder.cpp), and a wide node pushes at
@@ -245,7 +258,7 @@ class ClosestWalk {
 /// Closest-hit traversal of one ray (see ClosestWalk for the arguments). Prefetching the next
 /// node or leaf at the end of each step was measured faster even for one ray.
 template <typename LeafFn, typename PrefetchLeafFn>
-void traverse_wide_closest(const WideBvh& bvh, const Ray& ray, float bound, std::uint64_t skip,
+void traverse_wide_closest(const WideBvh& bvh, const Ray& ray, float bound, std::uint32_t skip,
                            LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf) {
   if (bvh.nodes.empty()) return;
   ClosestWalk walk(ray, bound, skip);
@@ -289,7 +302,7 @@ void traverse_wide_closest_stream(const WideBvh& bvh, std::size_t count, StartFn
     for (unsigned m = active; m; m &= m - 1) {
       const int k = __builtin_ctz(m);
       if (walks[k].template step<true>(
-              bvh, [&](std::uint64_t ref, float b) { return leaf(k, ref, b); }, prefetch_leaf))
+              bvh, [&](std::uint32_t ref, float b) { return leaf(k, ref, b); }, prefetch_leaf))
         continue;
       finish(k, next[k]);
       if (++next[k] < end[k]) {
@@ -307,12 +320,12 @@ template <typename LeafFn>
 bool traverse_wide_any(const WideBvh& bvh, const Ray& ray, LeafFn&& leaf) {
   if (bvh.nodes.empty()) return false;
   const WideRay r(ray);
-  std::uint64_t stack[8 * 64];
+  std::uint32_t stack[8 * 64];
   int top = 0;
   stack[top++] = 0;
   alignas(32) float tn[kWideArity];
   while (top > 0) {
-    const std::uint64_t ref = stack[--top];
+    const std::uint32_t ref = stack[--top];
     if (wide_is_leaf(ref)) {
       if (leaf(ref)) return true;
       continue;

@@ -89,23 +89,65 @@ TEST(WideBvh, CollapsedTreeHoldsEveryLeafOnce) {
     const WideNode& n = wide.nodes[stack.back()];
     stack.pop_back();
     ++visited;
+    EXPECT_NE(n.valid, 0) << "no empty nodes";
     for (int s = 0; s < kWideArity; ++s) {
-      const std::uint64_t ref = n.child[s];
-      if (ref == 0) {
-        EXPECT_GT(n.bounds[0][s], n.bounds[3][s]) << "empty slots have inverted boxes";
-        continue;
-      }
+      if (!(n.valid >> s & 1)) continue;
+      const std::uint32_t ref = n.child[s];
       if (wide_is_leaf(ref)) {
         for (std::uint32_t i = 0; i < wide_leaf_count(ref); ++i)
           ++seen[wide_leaf_first(ref) + i];
       } else {
-        stack.push_back(static_cast<std::uint32_t>(ref));
+        stack.push_back(ref);
       }
     }
   }
   EXPECT_EQ(visited, wide.nodes.size());
   for (int c : seen)
     EXPECT_EQ(c, 1);
+}
+
+/// Every vertex of every triangle under `ref`, for the containment test below.
+void gather_points(const WideBvh& wide, const std::vector<std::uint32_t>& ids,
+                   const TriangleMesh& mesh, std::uint32_t ref, std::vector<Vec3f>& out) {
+  if (wide_is_leaf(ref)) {
+    for (std::uint32_t i = 0; i < wide_leaf_count(ref); ++i)
+      for (std::uint32_t v : mesh.triangles[ids[wide_leaf_first(ref) + i]])
+        out.push_back(mesh.positions[v]);
+    return;
+  }
+  const WideNode& n = wide.nodes[ref];
+  for (int s = 0; s < kWideArity; ++s)
+    if (n.valid >> s & 1) gather_points(wide, ids, mesh, n.child[s], out);
+}
+
+TEST(WideBvh, QuantizedBoxesContainEveryTriangleBelowThem) {
+  // Meshes far from the origin and of very different extents per axis stress the rounding of
+  // the 8-bit grids: each decoded box must still hold every vertex under it, exactly.
+  TriangleMesh far = triangle_soup(3000, 5);
+  for (auto& p : far.positions)
+    p = Vec3f{p.x * 1e-3f + 12345.678f, p.y * 40.0f - 9.5e3f, p.z * 1e-6f + 0.1f};
+  const TriangleMesh sphere = uv_sphere(40, 80, 3.0f);
+  for (const TriangleMesh* mesh : {static_cast<const TriangleMesh*>(&far), &sphere}) {
+    const MeshBvh mb(*mesh);
+    const WideBvh& wide = mb.wide();
+    const auto& ids = mb.bvh().primitive_indices;
+    std::size_t checked = 0;
+    for (const WideNode& n : wide.nodes)
+      for (int s = 0; s < kWideArity; ++s) {
+        if (!(n.valid >> s & 1)) continue;
+        const BBox box = n.child_box(s);
+        std::vector<Vec3f> points;
+        gather_points(wide, ids, *mesh, n.child[s], points);
+        for (const Vec3f& p : points) {
+          for (int a = 0; a < 3; ++a) {
+            ASSERT_LE(box.lower[a], p[a]) << "axis " << a;
+            ASSERT_GE(box.upper[a], p[a]) << "axis " << a;
+          }
+          ++checked;
+        }
+      }
+    EXPECT_GT(checked, 9000u);
+  }
 }
 
 TEST(WideBvh, WideEqualsBinaryEqualsBruteForceOnRandomRays) {
