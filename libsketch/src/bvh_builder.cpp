@@ -1,6 +1,7 @@
 #include "sketch/bvh_builder.h"
 
 #include "prim_ref.h"
+#include "sah_bins.h"
 
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_invoke.h>
@@ -25,7 +26,6 @@ constexpr std::size_t kMedianFallbackDepth = 32;
 constexpr std::uint32_t kParallelSubtree = 4096;
 constexpr std::uint32_t kParallelScan = 65536;
 constexpr int kScanChunks = 16;
-constexpr int kMaxBins = 256;
 
 bool usable_box(const BBox& b) {
   return !b.empty() && is_finite(b.lower) && is_finite(b.upper);
@@ -33,8 +33,8 @@ bool usable_box(const BBox& b) {
 
 }  // namespace
 
-std::vector<PrimRef> make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers) {
-  std::vector<PrimRef> refs;
+PrimRefs make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers) {
+  PrimRefs refs;
   refs.reserve(boxes.size());
   for (std::uint32_t i = 0; i < boxes.size(); ++i)
     if (usable_box(boxes[i]) && is_finite(centers[i])) refs.push_back({boxes[i], centers[i], i});
@@ -80,13 +80,15 @@ struct Split {
 
 class Builder {
  public:
+  using Nodes = decltype(Bvh::nodes);
+
   template <typename Decide>
-  Builder(std::vector<PrimRef>& refs, bool parallel, Decide&& decide)
+  Builder(PrimRefs& refs, bool parallel, Decide&& decide)
       : refs_(refs), parallel_(parallel), decide_(decide) {}
 
   /// Builds the subtree over refs_[begin, end) whose root is out[root]; its other nodes are
   /// appended to `out` depth first (left subtree, then right), as a serial stack build would.
-  void build(std::vector<BvhNode>& out, std::uint32_t root, std::uint32_t begin, std::uint32_t end,
+  void build(Nodes& out, std::uint32_t root, std::uint32_t begin, std::uint32_t end,
              std::size_t depth) {
     const Bounds b = bounds(begin, end);
     out[root].box = b.box;
@@ -108,7 +110,7 @@ class Builder {
       return;
     }
     // Each side into its own array, then appended in order with inner indices shifted.
-    std::vector<BvhNode> l(1), r(1);
+    Nodes l(1), r(1);
     tbb::parallel_invoke([&] { build(l, 0, begin, mid, depth + 1); },
                          [&] { build(r, 0, mid, end, depth + 1); });
     append(out, left, l);
@@ -116,7 +118,7 @@ class Builder {
   }
 
  private:
-  static void append(std::vector<BvhNode>& out, std::uint32_t slot, std::vector<BvhNode>& part) {
+  static void append(Nodes& out, std::uint32_t slot, Nodes& part) {
     const auto base = static_cast<std::uint32_t>(out.size());
     for (BvhNode& n : part)
       if (!n.is_leaf()) n.first = base + n.first - 1;  // local index 1 lands on `base`
@@ -142,7 +144,7 @@ class Builder {
     return all;
   }
 
-  std::vector<PrimRef>& refs_;
+  PrimRefs& refs_;
   bool parallel_;
   std::function<std::uint32_t(PrimRef*, std::uint32_t, std::uint32_t, const Bounds&, std::size_t,
                               bool)>
@@ -150,7 +152,7 @@ class Builder {
 };
 
 template <typename Decide>
-Bvh build_tree(std::vector<PrimRef> refs, int threads, Decide&& decide) {
+Bvh build_tree(PrimRefs refs, int threads, Decide&& decide) {
   Bvh bvh;
   if (refs.empty()) return bvh;
   auto run = [&](bool parallel) {
@@ -185,45 +187,6 @@ std::uint32_t median_split(PrimRef* refs, std::uint32_t begin, std::uint32_t end
   return mid;
 }
 
-/// A bin: plain data, so a node's bins can live on the stack without being constructed.
-struct Bin {
-  float lower[3], upper[3];
-  std::uint32_t count;
-  void reset() {
-    for (int a = 0; a < 3; ++a) {
-      lower[a] = std::numeric_limits<float>::infinity();
-      upper[a] = -std::numeric_limits<float>::infinity();
-    }
-    count = 0;
-  }
-  void grow(const BBox& b) {
-    for (int a = 0; a < 3; ++a) {
-      lower[a] = std::min(lower[a], b.lower[a]);
-      upper[a] = std::max(upper[a], b.upper[a]);
-    }
-  }
-  void grow(const Bin& b) {
-    for (int a = 0; a < 3; ++a) {
-      lower[a] = std::min(lower[a], b.lower[a]);
-      upper[a] = std::max(upper[a], b.upper[a]);
-    }
-    count += b.count;
-  }
-  BBox box() const { return {{lower[0], lower[1], lower[2]}, {upper[0], upper[1], upper[2]}}; }
-};
-struct AxisBins {
-  Bin bin[3][kMaxBins];
-  void reset(int bins) {
-    for (auto& axis : bin)
-      for (int k = 0; k < bins; ++k)
-        axis[k].reset();
-  }
-};
-
-int bin_of(float c, float lower, float scale, int bins) {
-  return std::min(bins - 1, static_cast<int>((c - lower) * scale));
-}
-
 /// The binned SAH decision for one node (Wald 2007): all three axes binned in one pass.
 std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_leaf, PrimRef* refs,
                         std::uint32_t begin, std::uint32_t end, const Bounds& b, std::size_t depth,
@@ -239,15 +202,9 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
     const float extent = cb.upper[a] - cb.lower[a];
     scale[a] = extent > 0 ? static_cast<float>(bins) / extent : 0.0f;
   }
+  const float centroid_lower[3] = {cb.lower.x, cb.lower.y, cb.lower.z};
   auto fill = [&](AxisBins& bin, std::uint32_t lo, std::uint32_t hi) {
-    for (std::uint32_t i = lo; i < hi; ++i) {
-      const PrimRef& r = refs[i];
-      for (int a = 0; a < 3; ++a) {
-        Bin& x = bin.bin[a][bin_of(r.center[a], cb.lower[a], scale[a], bins)];
-        x.grow(r.box);
-        ++x.count;
-      }
-    }
+    bin.fill(refs, lo, hi, centroid_lower, scale, bins);
   };
   AxisBins bin;  // not constructed: reset() initialises the bins in use
   bin.reset(bins);
@@ -268,27 +225,13 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
   // The cheapest of the bins-1 candidate planes on each axis of the centroid bounds.
   float best_cost = std::numeric_limits<float>::infinity();
   int best_axis = -1, best_plane = 0;
-  std::array<float, kMaxBins> right_cost;
   for (int axis = 0; axis < 3; ++axis) {
     if (!(cb.upper[axis] - cb.lower[axis] > 0)) continue;
-    BBox acc;
-    std::uint32_t count = 0;
-    for (int k = bins - 1; k > 0; --k) {  // right side of a plane after bin k-1
-      acc.grow(bin.bin[axis][k].box());
-      count += bin.bin[axis][k].count;
-      right_cost[k] = acc.half_area() * static_cast<float>(count);
-    }
-    acc = BBox{};
-    count = 0;
-    for (int k = 0; k < bins - 1; ++k) {
-      acc.grow(bin.bin[axis][k].box());
-      count += bin.bin[axis][k].count;
-      const float cost = acc.half_area() * static_cast<float>(count) + right_cost[k + 1];
-      if (cost < best_cost) {
-        best_cost = cost;
-        best_axis = axis;
-        best_plane = k;
-      }
+    const PlaneCost c = bin.cheapest_plane(axis, bins);
+    if (c.cost < best_cost) {
+      best_cost = c.cost;
+      best_axis = axis;
+      best_plane = c.plane;
     }
   }
   if (best_axis < 0) return n <= max_leaf ? end : begin + n / 2;  // all centroids coincide
@@ -309,7 +252,7 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
 
 }  // namespace
 
-Bvh build_median_refs(std::vector<PrimRef> refs, const MedianConfig& config) {
+Bvh build_median_refs(PrimRefs refs, const MedianConfig& config) {
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
   return build_tree(std::move(refs), 1,
                     [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
@@ -319,7 +262,7 @@ Bvh build_median_refs(std::vector<PrimRef> refs, const MedianConfig& config) {
                     });
 }
 
-Bvh build_sah_refs(std::vector<PrimRef> refs, const SahConfig& config) {
+Bvh build_sah_refs(PrimRefs refs, const SahConfig& config) {
   const int bins = std::clamp(config.bins, 2, kMaxBins);
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
   return build_tree(std::move(refs), config.threads,

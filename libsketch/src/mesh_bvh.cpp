@@ -37,7 +37,7 @@ Bvh build_for(const TriangleMesh& mesh, const MeshBvh::Options& options) {
   const std::size_t n = mesh.triangle_count();
   // References straight from the mesh; unusable triangles (see triangle_usable) stay out.
   constexpr std::uint32_t kSkip = ~0u;
-  std::vector<detail::PrimRef> refs(n);
+  detail::PrimRefs refs(n);
   auto prepare = [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       detail::PrimRef& r = refs[k];
@@ -129,9 +129,8 @@ void prefetch_leaf(const float* vertices, const std::uint32_t* ids, std::uint32_
 }
 
 /// Lays the leaves' vertices out structure-of-arrays (leaf_intersect.h).
-std::vector<float, HugePageAllocator<float>> leaf_vertices(const TriangleMesh& mesh,
-                                                           const WideBvh& wide,
-                                                           const std::vector<std::uint32_t>& ids) {
+std::vector<float, HugePageAllocator<float>> leaf_vertices(
+    const TriangleMesh& mesh, const WideBvh& wide, const decltype(Bvh::primitive_indices)& ids) {
   std::vector<float, HugePageAllocator<float>> out(9 * ids.size() + detail::kLeafTailPadding, 0.0f);
   for (const WideNode& node : wide.nodes)
     for (int slot = 0; slot < kWideArity; ++slot) {

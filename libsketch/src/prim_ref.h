@@ -9,6 +9,7 @@
 #include "sketch/bbox.h"
 #include "sketch/bvh.h"
 #include "sketch/bvh_builder.h"
+#include "sketch/huge_page_allocator.h"
 
 namespace sketch::detail {
 
@@ -20,11 +21,15 @@ struct PrimRef {
   std::uint32_t index;
 };
 
+/// The references of one build: tens of megabytes written once, so on huge pages (a fresh 4 KiB
+/// page costs microseconds to fault in on a virtual machine).
+using PrimRefs = std::vector<PrimRef, HugePageAllocator<PrimRef>>;
+
 /// References for the primitives with finite, non-empty boxes and finite centres, in order.
-std::vector<PrimRef> make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers);
+PrimRefs make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers);
 
 /// build_sah / build_median over references (in index order, usable ones only).
-Bvh build_sah_refs(std::vector<PrimRef> refs, const SahConfig& config);
-Bvh build_median_refs(std::vector<PrimRef> refs, const MedianConfig& config);
+Bvh build_sah_refs(PrimRefs refs, const SahConfig& config);
+Bvh build_median_refs(PrimRefs refs, const MedianConfig& config);
 
 }  // namespace sketch::detail

@@ -107,7 +107,7 @@ TEST(WideBvh, CollapsedTreeHoldsEveryLeafOnce) {
 }
 
 /// Every vertex of every triangle under `ref`, for the containment test below.
-void gather_points(const WideBvh& wide, const std::vector<std::uint32_t>& ids,
+void gather_points(const WideBvh& wide, const decltype(Bvh::primitive_indices)& ids,
                    const TriangleMesh& mesh, std::uint32_t ref, std::vector<Vec3f>& out) {
   if (wide_is_leaf(ref)) {
     for (std::uint32_t i = 0; i < wide_leaf_count(ref); ++i)

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sketch/bbox.h"
+#include "sketch/huge_page_allocator.h"
 
 namespace sketch {
 
@@ -33,8 +34,9 @@ struct BvhStats {
 };
 
 struct Bvh {
-  std::vector<BvhNode> nodes;
-  std::vector<std::uint32_t> primitive_indices;
+  // Huge-page backed when large (huge_page_allocator.h): the build writes them once, fast.
+  std::vector<BvhNode, HugePageAllocator<BvhNode>> nodes;
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> primitive_indices;
 
   bool empty() const { return nodes.empty(); }
   /// Statistics; sah_cost uses the given traversal and intersection costs.
