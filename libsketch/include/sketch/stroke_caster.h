@@ -1,8 +1,8 @@
 // Casting the samples of a pen stroke. Consecutive samples come from one eye and land close
 // together, so each ray first tests the leaf where the previous one hit, and a hit there bounds
-// the search. The answers are exactly MeshBvh::closest_hit's. (Tracing a stroke's samples as
-// packets, MeshBvh::closest_hits, was measured slower on 1.5 px sample spacing: see
-// docs/performance.md.)
+// the search. The answers are exactly MeshBvh::closest_hit's. (MeshBvh::closest_hits, which
+// interleaves eight rays, is faster on unrelated rays but was measured slower on a stroke's
+// 1.5 px samples: see docs/performance.md.)
 #pragma once
 
 #include <cstdint>
