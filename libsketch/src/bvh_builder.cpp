@@ -1,5 +1,6 @@
 #include "sketch/bvh_builder.h"
 
+#include "build_bounds.h"
 #include "prim_ref.h"
 #include "sah_bins.h"
 
@@ -43,18 +44,6 @@ PrimRefs make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers) 
 
 namespace {
 
-struct Bounds {
-  BBox box, centroids;
-  void grow(const PrimRef& r) {
-    box.grow(r.box);
-    centroids.grow(r.center);
-  }
-  void grow(const Bounds& o) {
-    box.grow(o.box);
-    centroids.grow(o.centroids);
-  }
-};
-
 /// Splits [begin, end) into kScanChunks pieces, runs `body(b, e, chunk)` on each (in parallel
 /// when `parallel`), for results merged in chunk order: the same answer at any thread count.
 template <typename Body>
@@ -90,10 +79,19 @@ class Builder {
   /// appended to `out` depth first (left subtree, then right), as a serial stack build would.
   void build(Nodes& out, std::uint32_t root, std::uint32_t begin, std::uint32_t end,
              std::size_t depth) {
-    const Bounds b = bounds(begin, end);
+    build(out, root, begin, end, depth, bounds(begin, end));
+  }
+
+ private:
+  /// build() given the bounds of refs_[begin, end).
+  void build(Nodes& out, std::uint32_t root, std::uint32_t begin, std::uint32_t end,
+             std::size_t depth, const Bounds& b) {
     out[root].box = b.box;
+    Bounds sides[2];
+    bool sides_known = false;
     const std::uint32_t mid =
-        decide_(refs_.data(), begin, end, b, depth, parallel_ && end - begin >= kParallelScan);
+        decide_(refs_.data(), begin, end, b, depth, parallel_ && end - begin >= kParallelScan,
+                sides, sides_known);
     if (mid <= begin || mid >= end) {
       out[root].first = begin;
       out[root].count = end - begin;
@@ -104,20 +102,23 @@ class Builder {
     out[root].count = 0;
     out.emplace_back();
     out.emplace_back();
+    if (!sides_known) {
+      sides[0] = bounds(begin, mid);
+      sides[1] = bounds(mid, end);
+    }
     if (!parallel_ || end - begin < kParallelSubtree) {
-      build(out, left, begin, mid, depth + 1);
-      build(out, left + 1, mid, end, depth + 1);
+      build(out, left, begin, mid, depth + 1, sides[0]);
+      build(out, left + 1, mid, end, depth + 1, sides[1]);
       return;
     }
     // Each side into its own array, then appended in order with inner indices shifted.
     Nodes l(1), r(1);
-    tbb::parallel_invoke([&] { build(l, 0, begin, mid, depth + 1); },
-                         [&] { build(r, 0, mid, end, depth + 1); });
+    tbb::parallel_invoke([&] { build(l, 0, begin, mid, depth + 1, sides[0]); },
+                         [&] { build(r, 0, mid, end, depth + 1, sides[1]); });
     append(out, left, l);
     append(out, left + 1, r);
   }
 
- private:
   static void append(Nodes& out, std::uint32_t slot, Nodes& part) {
     const auto base = static_cast<std::uint32_t>(out.size());
     for (BvhNode& n : part)
@@ -128,15 +129,17 @@ class Builder {
 
   Bounds bounds(std::uint32_t begin, std::uint32_t end) const {
     if (end - begin < kParallelScan) {
-      Bounds b;
+      BoundsAccumulator b;
       for (std::uint32_t i = begin; i < end; ++i)
-        b.grow(refs_[i]);
-      return b;
+        b.add(refs_[i]);
+      return b.bounds();
     }
     std::array<Bounds, kScanChunks> part;
     for_chunks(begin, end, parallel_, [&](std::uint32_t b, std::uint32_t e, int c) {
+      BoundsAccumulator acc;
       for (std::uint32_t i = b; i < e; ++i)
-        part[c].grow(refs_[i]);
+        acc.add(refs_[i]);
+      part[c] = acc.bounds();
     });
     Bounds all;
     for (const Bounds& p : part)
@@ -146,8 +149,10 @@ class Builder {
 
   PrimRefs& refs_;
   bool parallel_;
+  // (refs, begin, end, bounds, depth, parallel, sides, sides_known) -> the split; the left and
+  // right bounds go to sides[0] and sides[1] when the decision computed them (sides_known).
   std::function<std::uint32_t(PrimRef*, std::uint32_t, std::uint32_t, const Bounds&, std::size_t,
-                              bool)>
+                              bool, Bounds*, bool&)>
       decide_;
 };
 
@@ -190,7 +195,7 @@ std::uint32_t median_split(PrimRef* refs, std::uint32_t begin, std::uint32_t end
 /// The binned SAH decision for one node (Wald 2007): all three axes binned in one pass.
 std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_leaf, PrimRef* refs,
                         std::uint32_t begin, std::uint32_t end, const Bounds& b, std::size_t depth,
-                        bool parallel) {
+                        bool parallel, Bounds* sides, bool& sides_known) {
   const std::uint32_t n = end - begin;
   if (n <= 1) return end;
   const BBox& cb = b.centroids;
@@ -242,11 +247,15 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
   if (n <= max_leaf && leaf_cost <= split_cost) return end;
 
   const float lower = cb.lower[best_axis], s = scale[best_axis];
-  PrimRef* mid = std::partition(refs + begin, refs + end, [&](const PrimRef& r) {
-    return bin_of(r.center[best_axis], lower, s, bins) <= best_plane;
-  });
-  const auto m = static_cast<std::uint32_t>(mid - refs);
+  BoundsAccumulator left, right;
+  const std::uint32_t m = partition_refs(
+      refs, begin, end,
+      [&](const PrimRef& r) { return bin_of(r.center[best_axis], lower, s, bins) <= best_plane; },
+      left, right);
   if (m == begin || m == end) return median_split(refs, begin, end, cb);
+  sides[0] = left.bounds();
+  sides[1] = right.bounds();
+  sides_known = true;
   return m;
 }
 
@@ -256,7 +265,7 @@ Bvh build_median_refs(PrimRefs refs, const MedianConfig& config) {
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
   return build_tree(std::move(refs), 1,
                     [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
-                        std::size_t, bool) -> std::uint32_t {
+                        std::size_t, bool, Bounds*, bool&) -> std::uint32_t {
                       if (end - begin <= max_leaf) return end;
                       return median_split(refs, begin, end, b.centroids);
                     });
@@ -267,9 +276,9 @@ Bvh build_sah_refs(PrimRefs refs, const SahConfig& config) {
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
   return build_tree(std::move(refs), config.threads,
                     [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
-                        std::size_t depth, bool parallel) {
-                      return sah_split(config, bins, max_leaf, refs, begin, end, b, depth,
-                                       parallel);
+                        std::size_t depth, bool parallel, Bounds* sides, bool& sides_known) {
+                      return sah_split(config, bins, max_leaf, refs, begin, end, b, depth, parallel,
+                                       sides, sides_known);
                     });
 }
 

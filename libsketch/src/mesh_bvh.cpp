@@ -129,22 +129,36 @@ void prefetch_leaf(const float* vertices, const std::uint32_t* ids, std::uint32_
 }
 
 /// Lays the leaves' vertices out structure-of-arrays (leaf_intersect.h).
+/// Each leaf belongs to one node, so nodes can be filled in parallel (`threads` as for the build).
 std::vector<float, HugePageAllocator<float>> leaf_vertices(
-    const TriangleMesh& mesh, const WideBvh& wide, const decltype(Bvh::primitive_indices)& ids) {
+    const TriangleMesh& mesh, const WideBvh& wide, const decltype(Bvh::primitive_indices)& ids,
+    int threads) {
   std::vector<float, HugePageAllocator<float>> out(9 * ids.size() + detail::kLeafTailPadding, 0.0f);
-  for (const WideNode& node : wide.nodes)
-    for (int slot = 0; slot < kWideArity; ++slot) {
-      const std::uint32_t ref = node.child[slot];
-      if (!(node.valid >> slot & 1) || !wide_is_leaf(ref)) continue;
-      const std::uint32_t first = wide_leaf_first(ref), count = wide_leaf_count(ref);
-      float* base = out.data() + std::size_t(9) * first;
-      for (std::uint32_t i = 0; i < count; ++i) {
-        const auto& t = mesh.triangles[ids[first + i]];
-        for (int j = 0; j < 3; ++j)
-          for (int a = 0; a < 3; ++a)
-            base[(3 * j + a) * count + i] = mesh.positions[t[j]][a];
+  auto fill = [&](std::size_t begin, std::size_t end) {
+    for (std::size_t n = begin; n < end; ++n) {
+      const WideNode& node = wide.nodes[n];
+      for (int slot = 0; slot < kWideArity; ++slot) {
+        const std::uint32_t ref = node.child[slot];
+        if (!(node.valid >> slot & 1) || !wide_is_leaf(ref)) continue;
+        const std::uint32_t first = wide_leaf_first(ref), count = wide_leaf_count(ref);
+        float* base = out.data() + std::size_t(9) * first;
+        for (std::uint32_t i = 0; i < count; ++i) {
+          const auto& t = mesh.triangles[ids[first + i]];
+          for (int j = 0; j < 3; ++j)
+            for (int a = 0; a < 3; ++a)
+              base[(3 * j + a) * count + i] = mesh.positions[t[j]][a];
+        }
       }
     }
+  };
+  with_threads(threads, [&] {
+    if (threads == 1 || wide.nodes.size() < 4096) {
+      fill(0, wide.nodes.size());
+      return;
+    }
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, wide.nodes.size(), 1024),
+                      [&](const tbb::blocked_range<std::size_t>& r) { fill(r.begin(), r.end()); });
+  });
   return out;
 }
 
@@ -154,7 +168,7 @@ MeshBvh::MeshBvh(const TriangleMesh& mesh, const Options& options)
     : mesh_(&mesh), options_(options) {
   Bvh binary = build_for(mesh, options);
   wide_ = build_wide(binary);
-  leaf_vertices_ = leaf_vertices(mesh, wide_, binary.primitive_indices);
+  leaf_vertices_ = leaf_vertices(mesh, wide_, binary.primitive_indices, options.build_threads);
   ids_.assign(binary.primitive_indices.begin(), binary.primitive_indices.end());
   if (options.keep_binary_tree) {
     bvh_ = std::move(binary);

@@ -1,5 +1,6 @@
 // Micro-benchmarks: BVH build (serial and parallel) and closest-hit traversal (one by one, as
-// stroke packets, any-hit) on CGAL's bunny00 and on a 1M-triangle sphere. The side-by-side
+// an interleaved stream, with the stroke hint, any-hit) on CGAL's bunny00 and on a 1M-triangle
+// sphere. The side-by-side
 // comparison with other engines is `sketch3d-cli bench` (docs/performance.md).
 #include <benchmark/benchmark.h>
 
@@ -100,7 +101,7 @@ void BM_ClosestHit(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosestHit)->Arg(0)->Arg(1);
 
-void BM_StrokePackets(benchmark::State& state) {
+void BM_StrokeStream(benchmark::State& state) {
   const Scene& s = scene(static_cast<int>(state.range(0)));
   std::vector<std::optional<MeshHit>> hits(s.rays.size());
   for (auto _ : state) {
@@ -109,7 +110,7 @@ void BM_StrokePackets(benchmark::State& state) {
   }
   count_rays(state, s);
 }
-BENCHMARK(BM_StrokePackets)->Arg(0)->Arg(1);
+BENCHMARK(BM_StrokeStream)->Arg(0)->Arg(1);
 
 void BM_StrokeHint(benchmark::State& state) {
   const Scene& s = scene(static_cast<int>(state.range(0)));
