@@ -156,8 +156,6 @@ class ClosestWalk {
   }
 
   float bound() const { return bound_; }
-  /// True when the next step tests a leaf (prefetched by a step<true>).
-  bool leaf_next() const { return have_ref_ && wide_is_leaf(ref_); }
 
   /// Visits the next node or leaf; `leaf(ref, bound)` tests a leaf and returns the new pruning
   /// bound. With `kAhead`, the next node or leaf is prefetched at the end of the step
@@ -268,16 +266,14 @@ void traverse_wide_closest(const WideBvh& bvh, const Ray& ray, float bound, std:
   }
 }
 
-/// Rays traced kStreamWidth at a time, interleaved. Slot k takes the k-th of kStreamWidth equal
-/// runs of the rays, in order: coherent rays (a stroke's samples) stay coherent within a slot,
-/// while the slots are far enough apart that their cache misses overlap instead of waiting on the
-/// same lines. A slot takes steps until its next one would test a leaf, whose data its last step
-/// prefetched; then the next slot goes on, so each leaf loads while the others work. (Switching
-/// at every step instead overlapped node misses too, but mixed the slots' branch patterns so much
-/// that it measured slower: docs/performance.md.) `start(slot, i)` prepares ray i in `slot` and
-/// returns it; `leaf(slot, ref, bound)` tests a leaf for the ray in `slot`; `finish(slot, i)` is
-/// called when ray i's traversal is over; `prefetch_leaf(ref)` starts loading a leaf's data. Each
-/// answer is the single-ray traversal's.
+/// Rays traced kStreamWidth at a time with their steps interleaved. Slot k takes the k-th
+/// of kStreamWidth equal runs of the rays, in order: coherent rays (a stroke's samples) stay
+/// coherent within a slot, while the slots are far enough apart that their cache misses overlap
+/// instead of waiting on the same lines. `start(slot, i)` prepares ray i in `slot` and returns it;
+/// `leaf(slot, ref, bound)` tests a leaf for the ray in `slot`; `finish(slot, i)` is called when
+/// ray i's traversal is over; `prefetch_leaf(ref)` starts loading a leaf's data. Each step
+/// prefetches what the slot visits next, so the load is under way while the other slots take their
+/// steps. Each answer is the single-ray traversal's.
 inline constexpr int kStreamWidth = 8;
 
 template <typename StartFn, typename LeafFn, typename PrefetchLeafFn, typename FinishFn>
@@ -305,13 +301,9 @@ void traverse_wide_closest_stream(const WideBvh& bvh, std::size_t count, StartFn
   while (active) {
     for (unsigned m = active; m; m &= m - 1) {
       const int k = __builtin_ctz(m);
-      auto leaf_k = [&](std::uint32_t ref, float b) { return leaf(k, ref, b); };
-      // Steps until this lane is about to test a (prefetched) leaf, then on to the next lane.
-      bool more;
-      do {
-        more = walks[k].template step<true>(bvh, leaf_k, prefetch_leaf);
-      } while (more && !walks[k].leaf_next());
-      if (more) continue;
+      if (walks[k].template step<true>(
+              bvh, [&](std::uint32_t ref, float b) { return leaf(k, ref, b); }, prefetch_leaf))
+        continue;
       finish(k, next[k]);
       if (++next[k] < end[k]) {
         const Ray& ray = start(k, next[k]);

@@ -63,10 +63,9 @@ class MeshBvh {
   /// search. On return `hint` is the leaf of this hit (0 after a miss).
   std::optional<MeshHit> closest_hit(const Ray& ray, std::uint64_t& hint) const;
   /// closest_hit of each ray, in order (out.size() >= rays.size()), faster than one call per
-  /// ray on meshes too large for the cache: eight rays are traced at once, each going on until
-  /// it is about to test a leaf it has prefetched, so the leaves' cache misses overlap instead of
-  /// each ray waiting on its own. Slower than one call per ray on meshes that fit in cache and on
-  /// a stroke's samples (docs/performance.md).
+  /// ray: eight rays are traced at once with their traversal steps interleaved, and each step
+  /// prefetches the node or leaf its ray visits next, so the cache misses of the eight overlap
+  /// instead of each ray waiting on its own chain of dependent loads.
   void closest_hits(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) const;
   /// True if anything is hit with t in (ray.t_min, ray.t_max).
   bool any_hit(const Ray& ray) const;
