@@ -13,6 +13,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace sketch {
@@ -59,13 +60,6 @@ void for_chunks(std::uint32_t begin, std::uint32_t end, bool parallel, Body&& bo
     for (int c = 0; c < kScanChunks; ++c)
       run(c);
 }
-
-/// Where a node is split: the plane index after which primitives go left, or a leaf/median.
-struct Split {
-  enum Kind { leaf, median, plane } kind;
-  int axis = 0;
-  int plane_index = 0;
-};
 
 class Builder {
  public:
@@ -216,15 +210,16 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
   if (n < kParallelScan) {
     fill(bin, begin, end);
   } else {
-    std::vector<AxisBins> part(kScanChunks);
+    // Default-initialised (no zeroing of 3 x kMaxBins bins each): reset() sets those in use.
+    std::unique_ptr<AxisBins[]> part(new AxisBins[kScanChunks]);
     for_chunks(begin, end, parallel, [&](std::uint32_t lo, std::uint32_t hi, int c) {
       part[c].reset(bins);
       fill(part[c], lo, hi);
     });
-    for (const AxisBins& p : part)
+    for (int c = 0; c < kScanChunks; ++c)
       for (int a = 0; a < 3; ++a)
         for (int k = 0; k < bins; ++k)
-          bin.bin[a][k].grow(p.bin[a][k]);
+          bin.bin[a][k].grow(part[c].bin[a][k]);
   }
 
   // The cheapest of the bins-1 candidate planes on each axis of the centroid bounds.

@@ -169,10 +169,12 @@ MeshBvh::MeshBvh(const TriangleMesh& mesh, const Options& options)
   Bvh binary = build_for(mesh, options);
   wide_ = build_wide(binary);
   leaf_vertices_ = leaf_vertices(mesh, wide_, binary.primitive_indices, options.build_threads);
-  ids_.assign(binary.primitive_indices.begin(), binary.primitive_indices.end());
   if (options.keep_binary_tree) {
+    ids_ = binary.primitive_indices;
     bvh_ = std::move(binary);
     std::call_once(binary_once_, [] {});
+  } else {
+    ids_ = std::move(binary.primitive_indices);
   }
 }
 

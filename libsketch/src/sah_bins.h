@@ -40,12 +40,6 @@ struct alignas(16) Bin {
     upper = _mm_max_ps(upper, b.upper);
     count += b.count;
   }
-  BBox box() const {
-    alignas(16) float lo[4], hi[4];
-    _mm_store_ps(lo, lower);
-    _mm_store_ps(hi, upper);
-    return {{lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}};
-  }
 };
 
 /// Half the surface area of the box [lower, upper] (xyz lanes), as BBox::half_area computes it

@@ -9,18 +9,7 @@
 namespace sketch {
 namespace {
 
-/// Grid spacing 2^(e - 127) for biased exponent e (a normal float).
-float spacing_of(int e) {
-  const std::uint32_t bits = std::uint32_t(e) << 23;
-  float s;
-  std::memcpy(&s, &bits, sizeof s);
-  return s;
-}
-
-/// The decode of WideNode::plane, in the same float operations.
-float decode(float origin, int q, float spacing) {
-  return origin + static_cast<float>(q) * spacing;
-}
+using Grid = WideNode;  // WideNode::spacing_of and WideNode::decode: the traversal's arithmetic
 
 /// Quantizes the children's boxes on one axis: the grid starts at the lowest lower plane, its
 /// spacing is the smallest power of two whose 255 steps reach the highest upper plane, and each
@@ -35,18 +24,18 @@ void quantize_axis(WideNode& w, int axis, const BBox* boxes, int n) {
   const double extent = double(hi) - double(lo);
   int e = 1;  // the smallest normal spacing, for a flat extent
   if (extent > 0) e = std::clamp(int(std::ceil(std::log2(extent / 255.0))) + 127, 1, 254);
-  while (e < 254 && decode(lo, 255, spacing_of(e)) < hi)
+  while (e < 254 && Grid::decode(lo, 255, Grid::spacing_of(e)) < hi)
     ++e;
   w.exponent[axis] = static_cast<std::uint8_t>(e);
-  const float sp = spacing_of(e);
+  const float sp = Grid::spacing_of(e);
   for (int s = 0; s < n; ++s) {
     const double lower_steps = (double(boxes[s].lower[axis]) - double(lo)) / double(sp);
     int ql = std::clamp(int(std::floor(lower_steps)), 0, 255);
-    while (ql > 0 && decode(lo, ql, sp) > boxes[s].lower[axis])
+    while (ql > 0 && Grid::decode(lo, ql, sp) > boxes[s].lower[axis])
       --ql;
     const double upper_steps = (double(boxes[s].upper[axis]) - double(lo)) / double(sp);
     int qu = std::clamp(int(std::ceil(upper_steps)), 0, 255);
-    while (qu < 255 && decode(lo, qu, sp) < boxes[s].upper[axis])
+    while (qu < 255 && Grid::decode(lo, qu, sp) < boxes[s].upper[axis])
       ++qu;
     w.q[axis][s] = static_cast<std::uint8_t>(ql);
     w.q[3 + axis][s] = static_cast<std::uint8_t>(qu);
@@ -99,7 +88,7 @@ struct Collapser {
     for (int s = 0; s < n; ++s) {
       const BvhNode& c = bvh.nodes[open[s]];
       if (c.is_leaf()) {
-        if (c.count == 0 || c.count > kWideMaxLeafSize)
+        if (c.count > kWideMaxLeafSize)
           throw std::length_error("build_wide: a leaf holds " + std::to_string(c.count) +
                                   " primitives; wide leaves hold 1 to " +
                                   std::to_string(kWideMaxLeafSize));

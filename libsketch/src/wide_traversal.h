@@ -52,7 +52,7 @@ inline unsigned intersect_children(const WideNode& node, const WideRay& r, float
   const unsigned char* rows = &node.q[0][0];
   // spacing(a) as a float from its exponent bits, as WideNode::spacing.
   auto spacing_bits = [&](int a) {
-    return static_cast<int>(std::uint32_t(node.exponent[a]) << 23);
+    return static_cast<int>(WideNode::spacing_bits(node.exponent[a]));
   };
 #if defined(__AVX__)
   auto plane = [&](std::uint32_t off, int a) {
@@ -155,14 +155,11 @@ class ClosestWalk {
     top_ = 0;
   }
 
-  float bound() const { return bound_; }
-
   /// Visits the next node or leaf; `leaf(ref, bound)` tests a leaf and returns the new pruning
-  /// bound. With `kAhead`, the next node or leaf is prefetched at the end of the step
-  /// (`prefetch_leaf(ref)` for a leaf), for a caller that has other work to do before the next
-  /// step. False when the traversal is over.
-  template <bool kAhead = false, typename LeafFn, typename PrefetchLeafFn = void (*)(std::uint32_t)>
-  bool step(const WideBvh& bvh, LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf = nullptr) {
+  /// bound. After a node, the child to visit next is prefetched (`prefetch_leaf(ref)` for a
+  /// leaf), which measured faster even for one ray. False when the traversal is over.
+  template <typename LeafFn, typename PrefetchLeafFn>
+  bool step(const WideBvh& bvh, LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf) {
     if (!have_ref_) {
       do {
         if (top_ == 0) return false;
@@ -178,27 +175,39 @@ class ClosestWalk {
     }
     const WideNode& node = bvh.nodes[ref_];
     alignas(32) float tn[kWideArity];
-    unsigned mask = intersect_children(node, r_, t_min_, bound_, tn);
+    const unsigned mask = intersect_children(node, r_, t_min_, bound_, tn);
     if (mask == 0) {
       have_ref_ = false;
       return true;
     }
+    ref_ = nearest_pushing_others(bvh, node, mask, tn);
+    if (wide_is_leaf(ref_))
+      prefetch_leaf(ref_);
+    else
+      prefetch(bvh, ref_);
+    return true;
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t ref;
+    float t;
+  };
+
+  /// The nearest of the entered children (`mask`, entry distances `tn`); the others are pushed
+  /// far to near, so they pop nearest first.
+  std::uint32_t nearest_pushing_others(const WideBvh& bvh, const WideNode& node, unsigned mask,
+                                       const float* tn) {
     int s = __builtin_ctz(mask);
     mask &= mask - 1;
-    if (mask == 0) {  // one child: go straight on
-      ref_ = node.child[s];
-      if constexpr (kAhead) ahead(bvh, prefetch_leaf);
-      return true;
-    }
+    if (mask == 0) return node.child[s];  // one child: go straight on
     const int s2 = __builtin_ctz(mask);
     mask &= mask - 1;
     if (mask == 0) {  // two (the common case): push the farther, go to the nearer
       const bool second_nearer = tn[s2] < tn[s];
       const int near_slot = second_nearer ? s2 : s, far_slot = second_nearer ? s : s2;
       push(bvh, node.child[far_slot], tn[far_slot]);
-      ref_ = node.child[near_slot];
-      if constexpr (kAhead) ahead(bvh, prefetch_leaf);
-      return true;
+      return node.child[near_slot];
     }
     // More: sort (entry distance, slot) keys in descending order, push all but the nearest.
     std::uint64_t keys[kWideArity];
@@ -218,29 +227,14 @@ class ClosestWalk {
       keys[j] = k;
     }
     for (int i = 0; i < n - 1; ++i) {
-      const int slot = static_cast<int>(keys[i] & 7);
+      const int slot = static_cast<int>(keys[i] & (kWideArity - 1));
       push(bvh, node.child[slot], tn[slot]);
     }
-    ref_ = node.child[keys[n - 1] & 7];
-    if constexpr (kAhead) ahead(bvh, prefetch_leaf);
-    return true;
+    return node.child[keys[n - 1] & (kWideArity - 1)];
   }
-
- private:
-  struct Entry {
-    std::uint32_t ref;
-    float t;
-  };
   void push(const WideBvh& bvh, std::uint32_t ref, float t) {
     stack_[top_++] = {ref, t};
     prefetch(bvh, ref);
-  }
-  template <typename PrefetchLeafFn>
-  void ahead(const WideBvh& bvh, PrefetchLeafFn& prefetch_leaf) const {
-    if (wide_is_leaf(ref_))
-      prefetch_leaf(ref_);
-    else
-      prefetch(bvh, ref_);
   }
 
   WideRay r_;
@@ -255,14 +249,13 @@ class ClosestWalk {
   Entry stack_[8 * 64];
 };
 
-/// Closest-hit traversal of one ray (see ClosestWalk for the arguments). Prefetching the next
-/// node or leaf at the end of each step was measured faster even for one ray.
+/// Closest-hit traversal of one ray (see ClosestWalk for the arguments).
 template <typename LeafFn, typename PrefetchLeafFn>
 void traverse_wide_closest(const WideBvh& bvh, const Ray& ray, float bound, std::uint32_t skip,
                            LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf) {
   if (bvh.nodes.empty()) return;
   ClosestWalk walk(ray, bound, skip);
-  while (walk.template step<true>(bvh, leaf, prefetch_leaf)) {
+  while (walk.step(bvh, leaf, prefetch_leaf)) {
   }
 }
 
@@ -301,7 +294,7 @@ void traverse_wide_closest_stream(const WideBvh& bvh, std::size_t count, StartFn
   while (active) {
     for (unsigned m = active; m; m &= m - 1) {
       const int k = __builtin_ctz(m);
-      if (walks[k].template step<true>(
+      if (walks[k].step(
               bvh, [&](std::uint32_t ref, float b) { return leaf(k, ref, b); }, prefetch_leaf))
         continue;
       finish(k, next[k]);

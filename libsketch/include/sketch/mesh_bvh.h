@@ -26,8 +26,9 @@ struct MeshHit {
 
 enum class BvhBuilder { sah, median };
 
-/// SAH constants tuned for the 8-wide traversal (docs/performance.md): four triangles are
-/// tested at once, so one costs about a quarter of a node visit; leaves up to 8 triangles.
+/// SAH constants tuned for the 8-wide traversal (docs/performance.md): a leaf's triangles are
+/// tested four (SSE) or eight (AVX) at once, so one costs about a quarter of a node visit;
+/// leaves up to 8 triangles.
 inline SahConfig wide_sah_config() {
   SahConfig c;
   c.intersection_cost = 0.25f;

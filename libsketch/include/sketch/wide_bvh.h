@@ -39,15 +39,24 @@ struct alignas(32) WideNode {
   /// Inner child: its node index; leaf: see wide_leaf_ref.
   std::uint32_t child[kWideArity];
 
-  float spacing(int axis) const {
-    const std::uint32_t bits = std::uint32_t(exponent[axis]) << 23;
+  /// The bits of the grid spacing 2^(e - 127) for biased exponent `e` (a normal float).
+  static constexpr std::uint32_t spacing_bits(std::uint32_t e) { return e << 23; }
+  static float spacing_of(std::uint32_t e) {
+    const std::uint32_t bits = spacing_bits(e);
     float s;
     std::memcpy(&s, &bits, sizeof s);
     return s;
   }
+  /// The decode of a plane: the one float formula the builder checks its rounding with and the
+  /// traversal evaluates (in SIMD, the same operations).
+  static float decode(float origin, int q, float spacing) {
+    return origin + static_cast<float>(q) * spacing;
+  }
+
+  float spacing(int axis) const { return spacing_of(exponent[axis]); }
   /// Plane `row` of child `slot`, decoded exactly as the traversal decodes it.
   float plane(int row, int slot) const {
-    return origin[row % 3] + static_cast<float>(q[row][slot]) * spacing(row % 3);
+    return decode(origin[row % 3], q[row][slot], spacing(row % 3));
   }
   /// The box the traversal tests for child `slot`: contains the child's exact box.
   BBox child_box(int slot) const {
