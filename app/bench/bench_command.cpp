@@ -64,7 +64,7 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
-int parse_positive(const cli::Arguments& args, const std::string& name, int fallback) {
+int positive_int_option(const cli::Arguments& args, const std::string& name, int fallback) {
   const auto v = args.value(name);
   if (!v) return fallback;
   try {
@@ -121,10 +121,11 @@ int run_bench(const std::vector<std::string>& argv) {
       {"mesh", "rays", "kind", "count", "engines", "threads", "build-threads", "reps", "edge-rays"},
       {"json"});
   const std::string mesh_path = args.required("mesh");
-  const int threads = parse_positive(args, "threads", 1);
-  const int build_threads = parse_positive(args, "build-threads", threads);
-  const int reps = parse_positive(args, "reps", 5);
-  const int edge_count = args.value("edge-rays") ? parse_positive(args, "edge-rays", 1) : 10000;
+  const int threads = positive_int_option(args, "threads", 1);
+  const int build_threads = positive_int_option(args, "build-threads", threads);
+  const int reps = positive_int_option(args, "reps", 5);
+  const int edge_count =
+      args.value("edge-rays") ? positive_int_option(args, "edge-rays", 1) : 10000;
   const bool json = args.flag("json");
   if (args.value("rays") && (args.value("kind") || args.value("count")))
     throw UsageError("give either --rays or --kind/--count, not both");
@@ -164,7 +165,7 @@ int run_bench(const std::vector<std::string>& argv) {
       throw UsageError(e.what());
     }
     report.kind = ray_kind_name(kind);
-    const int count = parse_positive(args, "count", 100000);
+    const int count = positive_int_option(args, "count", 100000);
     set = make_ray_set(kind, mesh, static_cast<std::size_t>(count));
   }
   const std::vector<Ray> edge_rays = make_edge_rays(mesh, static_cast<std::size_t>(edge_count));

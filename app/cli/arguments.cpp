@@ -1,5 +1,7 @@
 #include "cli/arguments.h"
 
+#include <cmath>
+
 namespace sketch::cli {
 
 Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& options,
@@ -38,6 +40,29 @@ std::string Arguments::required(const std::string& name) const {
 std::vector<std::string> Arguments::values(const std::string& name) const {
   auto it = values_.find(name);
   return it == values_.end() ? std::vector<std::string>{} : it->second;
+}
+
+double parse_number(const std::string& text, const std::string& what) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !std::isfinite(v))
+    throw UsageError(what + " '" + text + "' is not a number");
+  return v;
+}
+
+double parse_positive(const std::string& name, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && v > 0 && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw UsageError("--" + name + " must be a positive number, not '" + text + "'");
 }
 
 }  // namespace sketch::cli

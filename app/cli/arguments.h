@@ -16,6 +16,12 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `text` as a finite number, or UsageError "<what> '<text>' is not a number".
+double parse_number(const std::string& text, const std::string& what);
+/// `text` as a finite number > 0 for option --`name`, or UsageError "--<name> must be a positive
+/// number, not '<text>'".
+double parse_positive(const std::string& name, const std::string& text);
+
 class Arguments {
  public:
   /// `options` take a value (may repeat), `flags` take none; anything else is an error.

@@ -17,16 +17,7 @@ int run_fit(const std::vector<std::string>& argv) {
   const std::string in_path = args.positional()[0];
   const std::string out_path = args.required("out");
   std::optional<double> tolerance;
-  if (auto t = args.value("tolerance-px")) {
-    try {
-      std::size_t used = 0;
-      tolerance = std::stod(*t, &used);
-      if (used != t->size() || !(*tolerance > 0) || !std::isfinite(*tolerance))
-        throw std::invalid_argument("");
-    } catch (const std::exception&) {
-      throw UsageError("--tolerance-px must be a positive number, not '" + *t + "'");
-    }
-  }
+  if (auto t = args.value("tolerance-px")) tolerance = parse_positive("tolerance-px", *t);
   Document doc = load_document(in_path);
   for (const std::string& w : check_mesh_files(doc))
     std::fprintf(stderr, "sketch3d-cli fit: %s: warning: %s\n", in_path.c_str(), w.c_str());

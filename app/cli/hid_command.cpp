@@ -27,19 +27,6 @@ namespace {
 
 using namespace sketch::tablet;
 
-double parse_number(const std::string& text, const std::string& what) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw UsageError(what + " '" + text + "' is not a number");
-  return v;
-}
-
 int run_list(const std::vector<std::string>& argv) {
   const Arguments args(argv, {}, {"all"});
   if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);

@@ -48,16 +48,6 @@ DrawingPlane parse_plane(const std::string& text) {
   return p;
 }
 
-double parse_positive(const std::string& name, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && v > 0 && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
-  throw UsageError("--" + name + " must be a positive number, not '" + text + "'");
-}
-
 void write_hits_csv(const std::string& path, const ProjectedStroke& p) {
   std::ofstream out(path);
   if (!out) throw UsageError(path + ": cannot write the file");
