@@ -9,6 +9,7 @@ target_sources(sketch PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/content_hash.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/curve.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/curve_fitting.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/atomic_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/document_file.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/document_json.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/csv_export.cpp

@@ -1,13 +1,8 @@
 // Documents on disk: reading with limits, atomic writing, and checking the mesh files.
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 #include <fstream>
 #include <sstream>
 
+#include "atomic_file.h"
 #include "sketch/content_hash.h"
 #include "sketch/document.h"
 
@@ -40,43 +35,11 @@ Document load_document(const std::filesystem::path& path) {
 }
 
 void save_document(const Document& document, const std::filesystem::path& path) {
-  const std::string name = path.string();
   const std::string text = document_to_json(document, folder_of(path));
-  // A temporary file in the same folder, so that the rename is atomic (same file system).
-  std::string temp_name(".");
-  temp_name.append(path.filename().string()).append(".XXXXXX");
-  std::string temp = (folder_of(path) / temp_name).string();
-  const int fd = ::mkstemp(temp.data());
-  if (fd < 0)
-    throw DocumentError(name +
-                        ": cannot create a temporary file next to it: " + std::strerror(errno));
-  auto give_up = [&](const std::string& what) {
-    const int err = errno;
-    ::close(fd);
-    ::unlink(temp.c_str());
-    throw DocumentError(name + ": " + what + ": " + std::strerror(err));
-  };
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      give_up("writing failed");
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) give_up("flushing failed");
-  // mkstemp makes 0600: keep the mode of the file being replaced, or make an ordinary 0644.
-  struct stat old {};
-  ::fchmod(fd, ::stat(path.c_str(), &old) == 0 ? (old.st_mode & 07777) : 0644);
-  if (::close(fd) != 0) {
-    ::unlink(temp.c_str());
-    throw DocumentError(name + ": closing failed: " + std::strerror(errno));
-  }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    const int err = errno;
-    ::unlink(temp.c_str());
-    throw DocumentError(name + ": cannot replace the file: " + std::strerror(err));
+  try {
+    detail::write_file_atomically(path, text);
+  } catch (const std::runtime_error& e) {
+    throw DocumentError(e.what());
   }
 }
 

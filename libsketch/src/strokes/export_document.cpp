@@ -1,9 +1,8 @@
-#include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 
+#include "atomic_file.h"
 #include "export_support.h"
 
 namespace sketch {
@@ -63,21 +62,7 @@ void export_document(const Document& document, const std::string& path, ExportFo
       write_markups(document, text, options);
       break;
   }
-  const std::string temp = path + ".partial";
-  {
-    std::ofstream out(temp, std::ios::binary);
-    if (!out) throw std::runtime_error(path + ": cannot write the file");
-    out << text.str();
-    out.flush();
-    if (!out) {
-      std::remove(temp.c_str());
-      throw std::runtime_error(path + ": writing failed");
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
-    throw std::runtime_error(path + ": cannot replace the file");
-  }
+  detail::write_file_atomically(path, text.str());
 }
 
 }  // namespace sketch
