@@ -54,12 +54,10 @@ void PlaneGizmo::show(const DrawingPlane& plane, const BBox& bounds) {
   r->SetOrigin(plane.point.x, plane.point.y, plane.point.z);
   r->SetNormal(plane.normal.x, plane.normal.y, plane.normal.z);
   widget_->On();
-  visible_ = true;
 }
 
 void PlaneGizmo::hide() {
   widget_->Off();
-  visible_ = false;
 }
 
 }  // namespace sketch::gui

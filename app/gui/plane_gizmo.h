@@ -25,14 +25,12 @@ class PlaneGizmo {
 
   void show(const DrawingPlane& plane, const BBox& bounds);
   void hide();
-  bool visible() const { return visible_; }
 
  private:
   vtkSmartPointer<vtkImplicitPlaneWidget2> widget_;
   vtkNew<vtkCallbackCommand> callback_;
   std::function<void(const DrawingPlane&, bool)> moved_;
   DrawingPlane plane_;
-  bool visible_ = false;
 };
 
 }  // namespace sketch::gui

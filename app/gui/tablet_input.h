@@ -55,7 +55,6 @@ class TabletInput : public QObject {
   bool replay(tablet::HidRecording recording, PlaybackSpeed speed, const QString& name);
   void stop_replay();
   bool replaying() const;
-  const HidPlayback* playback() const { return playback_.get(); }
 
   /// Recording needs raw reports: a HID device must be the input (why not, otherwise).
   bool can_record(QString* why = nullptr) const;

@@ -34,7 +34,6 @@ class TabletLink : public QObject {
   const tablet::PenFieldMap& map() const;
   const tablet::HidRecording& header() const { return header_; }
   RecordingTap& tap() { return *tap_; }
-  std::size_t reports() const { return session_.reports(); }
 
  private:
   QString name_;

@@ -50,8 +50,7 @@ void HidPlayback::tick() {
     try {
       r = decoder_.decode(e.data, double(due) * 1e-6);
     } catch (const HidReportError&) {
-      ++bad_;  // skipped, like a live session does
-      continue;
+      continue;  // skipped, like a live session does
     }
     if (r && on_report) on_report(*r);  // may stop() us
   }

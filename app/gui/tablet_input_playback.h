@@ -33,7 +33,6 @@ class HidPlayback : public QObject {
   const tablet::PenFieldMap& map() const { return decoder_.map(); }
   const tablet::HidRecording& recording() const { return recording_; }
   std::size_t delivered() const { return next_; }  ///< events played so far
-  std::size_t bad_reports() const { return bad_; }
 
  signals:
   /// Every event was played.
@@ -47,7 +46,7 @@ class HidPlayback : public QObject {
   PlaybackSpeed speed_;
   QTimer timer_;
   QElapsedTimer clock_;
-  std::size_t next_ = 0, bad_ = 0;
+  std::size_t next_ = 0;
   bool running_ = false;
 };
 
