@@ -189,7 +189,7 @@ void expect_decoded(const PenReportLayout& l, const TabletReport& want, const Ta
   EXPECT_EQ(got.report_id, l.report_id);
   EXPECT_EQ(got.raw, want.raw);
   EXPECT_EQ(got.tip, l.tip.present() && want.tip);
-  EXPECT_EQ(got.in_range, l.in_range.present() ? want.in_range : got.tip);
+  EXPECT_EQ(got.in_range, l.in_range.present() ? want.in_range : l.tip.present() && want.tip);
   EXPECT_EQ(got.barrel, l.barrel.present() && want.barrel);
   EXPECT_EQ(got.eraser, l.eraser.present() && want.eraser);
   EXPECT_EQ(got.invert, l.invert.present() && want.invert);
@@ -212,7 +212,10 @@ TEST_P(SyntheticRecording, CheckedInFileIsTheEncodedPath) {
   std::ostringstream text;
   write_hid_recording(text, made);
   const std::string path = hid_data(synthetic_name(GetParam()));
-  if (std::getenv("SKETCH_WRITE_SYNTHETIC_HID")) std::ofstream(path) << text.str();
+  if (std::getenv("SKETCH_WRITE_SYNTHETIC_HID")) {
+    std::ofstream(path) << text.str();
+    GTEST_SKIP() << "wrote " << path << "; nothing compared";
+  }
   std::ifstream in(path);
   ASSERT_TRUE(in) << path << " missing (run with SKETCH_WRITE_SYNTHETIC_HID=1 to make it)";
   std::stringstream file;
