@@ -317,7 +317,7 @@ void MainWindow::on_strokes_changed() {
   const auto& strokes = session_->document().strokes;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     const DrawnStroke& s = strokes[i];
-    for (const auto& piece : evaluate_curve(s.curve, s.projection, s.width, 8)) {
+    for (const auto& piece : evaluate_curve_geometry(s.curve, s.width, 8)) {
       DisplayCurve c;
       for (const CurvePoint& p : piece) {
         c.points.push_back(p.position);

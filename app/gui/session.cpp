@@ -62,7 +62,7 @@ std::optional<std::size_t> Session::stroke_at(const Camera& view, double x, doub
   double best_d = radius_px;
   for (std::size_t i = 0; i < document_.strokes.size(); ++i) {
     const DrawnStroke& s = document_.strokes[i];
-    for (const auto& piece : evaluate_curve(s.curve, s.projection, s.width, 4)) {
+    for (const auto& piece : evaluate_curve_geometry(s.curve, s.width, 4)) {
       for (std::size_t k = 0; k + 1 < piece.size(); ++k) {
         // Distance from (x, y) to the projected segment.
         const Vec3d a = view.to_display(piece[k].position);

@@ -62,7 +62,7 @@ void StrokeTool::update_preview() {
   std::vector<Vec3d> line;
   if (projected.hit_count() >= 2) {
     const Stroke stroke{samples_, camera_, settings_for(session_)};
-    const auto pieces = evaluate_curve(fit_stroke(stroke, projected), projected, 1.0, 4);
+    const auto pieces = evaluate_curve_geometry(fit_stroke(stroke, projected), 1.0, 4);
     if (!pieces.empty()) {
       // Lift the line a little towards the eye so the surface does not hide it.
       for (const CurvePoint& p : pieces.back())

@@ -45,7 +45,15 @@ struct CurvePoint {
   std::int64_t triangle = -1;  ///< its triangle (-1 on planes and view planes)
 };
 
-/// Each piece evaluated at `per_segment` steps per segment (plus its end point).
+/// Each piece evaluated at `per_segment` steps per segment (plus its end point): positions,
+/// pressure, width and arc length; surface and triangle keep their defaults. For drawing.
+std::vector<std::vector<CurvePoint>> evaluate_curve_geometry(const Curve3D& curve, double width,
+                                                             int per_segment = 8);
+/// Sets each point's surface and triangle to those of the nearest placed sample of its piece
+/// (a search over the piece's samples per point: for exports, not for every frame).
+void attach_to_samples(std::vector<std::vector<CurvePoint>>& pieces,
+                       const ProjectedStroke& projected);
+/// evaluate_curve_geometry, then attach_to_samples.
 std::vector<std::vector<CurvePoint>> evaluate_curve(const Curve3D& curve,
                                                     const ProjectedStroke& projected, double width,
                                                     int per_segment = 8);

@@ -56,9 +56,8 @@ Curve3D fit_stroke(const Stroke& stroke, const ProjectedStroke& projected) {
   return curve;
 }
 
-std::vector<std::vector<CurvePoint>> evaluate_curve(const Curve3D& curve,
-                                                    const ProjectedStroke& projected, double width,
-                                                    int per_segment) {
+std::vector<std::vector<CurvePoint>> evaluate_curve_geometry(const Curve3D& curve, double width,
+                                                             int per_segment) {
   per_segment = std::max(per_segment, 1);
   std::vector<std::vector<CurvePoint>> pieces;
   std::size_t next = 0;
@@ -82,25 +81,36 @@ std::vector<std::vector<CurvePoint>> evaluate_curve(const Curve3D& curve,
       }
     }
     next += count;
-    // Attachment of each evaluated point: the nearest placed sample of the matching piece.
-    if (k < projected.pieces.size()) {
-      const StrokePiece& piece = projected.pieces[k];
-      for (CurvePoint& p : out) {
-        double best = std::numeric_limits<double>::infinity();
-        for (std::size_t i = piece.first; i <= piece.last && i < projected.points.size(); ++i) {
-          const auto& h = projected.points[i];
-          if (!h) continue;
-          const Vec3d d = h->point - p.position;
-          if (dot(d, d) < best) {
-            best = dot(d, d);
-            p.surface = h->surface;
-            p.triangle = h->triangle;
-          }
+    pieces.push_back(std::move(out));
+  }
+  return pieces;
+}
+
+void attach_to_samples(std::vector<std::vector<CurvePoint>>& pieces,
+                       const ProjectedStroke& projected) {
+  for (std::size_t k = 0; k < pieces.size() && k < projected.pieces.size(); ++k) {
+    const StrokePiece& piece = projected.pieces[k];
+    for (CurvePoint& p : pieces[k]) {
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t i = piece.first; i <= piece.last && i < projected.points.size(); ++i) {
+        const auto& h = projected.points[i];
+        if (!h) continue;
+        const Vec3d d = h->point - p.position;
+        if (dot(d, d) < best) {
+          best = dot(d, d);
+          p.surface = h->surface;
+          p.triangle = h->triangle;
         }
       }
     }
-    pieces.push_back(std::move(out));
   }
+}
+
+std::vector<std::vector<CurvePoint>> evaluate_curve(const Curve3D& curve,
+                                                    const ProjectedStroke& projected, double width,
+                                                    int per_segment) {
+  auto pieces = evaluate_curve_geometry(curve, width, per_segment);
+  attach_to_samples(pieces, projected);
   return pieces;
 }
 

@@ -163,5 +163,33 @@ TEST(FitStroke, WithinToleranceOfEveryRetainedSampleAndDeterministic) {
   EXPECT_GT(curve.length(), 0);
 }
 
+TEST(EvaluateCurve, GeometryForDrawingAndAttachmentForExports) {
+  const Camera c = testing::looking_down(5);
+  Scene scene;
+  scene.add_mesh(testing::sphere_mesh(48, 96, 2.0f));
+  Stroke s;
+  s.camera = c;
+  s.samples = testing::wavy_samples(c, 400, 50);
+  const ProjectedStroke projected = project_stroke(scene, s);
+  const Curve3D curve = fit_stroke(s, projected);
+  const auto full = evaluate_curve(curve, projected, 0.5, 6);
+  const auto shape = evaluate_curve_geometry(curve, 0.5, 6);
+  ASSERT_EQ(full.size(), shape.size());
+  ASSERT_FALSE(full.empty());
+  for (std::size_t k = 0; k < full.size(); ++k) {
+    ASSERT_EQ(full[k].size(), shape[k].size());
+    for (std::size_t i = 0; i < full[k].size(); ++i) {
+      EXPECT_EQ(full[k][i].position, shape[k][i].position);
+      EXPECT_EQ(full[k][i].width, shape[k][i].width);
+      EXPECT_EQ(full[k][i].arc_length, shape[k][i].arc_length);
+      EXPECT_EQ(shape[k][i].surface, kViewPlane);  // not attached
+      EXPECT_EQ(shape[k][i].triangle, -1);
+      // Attached: on the sphere (surface 0), to the triangle of the nearest placed sample.
+      EXPECT_EQ(full[k][i].surface, 0);
+      EXPECT_GE(full[k][i].triangle, 0);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sketch
