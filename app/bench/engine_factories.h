@@ -8,7 +8,7 @@
 
 namespace sketch::bench {
 
-/// stroke: a StrokeCaster over the rays in order; plain: MeshBvh::closest_hit per ray;
+/// stroke: a StrokeCaster over the rays in order (packets); plain: MeshBvh::closest_hit per ray;
 /// stream: MeshBvh::closest_hits.
 enum class SketchMode { stroke, plain, stream };
 std::unique_ptr<Engine> make_sketch_engine(SketchMode mode);

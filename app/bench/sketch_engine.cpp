@@ -1,7 +1,8 @@
 // libsketch adapter: MeshBvh (8-wide BVH collapsed from the binned SAH tree). Three ways to cast,
-// all with the same answers: "sketch" through a StrokeCaster (each ray starts from the previous
-// ray's hit leaf), "sketch-plain" MeshBvh::closest_hit per ray, "sketch-stream"
-// MeshBvh::closest_hits (eight rays traced at once, their steps interleaved).
+// all with the same answers: "sketch" as a StrokeCaster casts a whole stroke (packets of
+// consecutive rays that share their origin, MeshBvh::closest_hits_coherent), "sketch-plain"
+// MeshBvh::closest_hit per ray, "sketch-stream" MeshBvh::closest_hits (eight rays traced at once,
+// their steps interleaved).
 #include <algorithm>
 #include <optional>
 
@@ -34,17 +35,14 @@ class SketchEngine final : public Engine {
         put(bvh_->closest_hit(rays[i]), out[i]);
       return;
     }
-    if (mode_ == SketchMode::stroke) {
-      StrokeCaster caster(*bvh_);
-      for (std::size_t i = 0; i < rays.size(); ++i)
-        put(caster.cast(rays[i]), out[i]);
-      return;
-    }
-    // The stream, in blocks so the hits buffer stays small.
+    // The batch calls, in blocks so the hits buffer stays small.
     std::optional<MeshHit> hits[1024];
     for (std::size_t b = 0; b < rays.size(); b += 1024) {
       const std::size_t n = std::min<std::size_t>(1024, rays.size() - b);
-      bvh_->closest_hits(rays.subspan(b, n), std::span(hits, n));
+      if (mode_ == SketchMode::stroke)
+        StrokeCaster(*bvh_).cast(rays.subspan(b, n), std::span(hits, n));
+      else
+        bvh_->closest_hits(rays.subspan(b, n), std::span(hits, n));
       for (std::size_t i = 0; i < n; ++i)
         put(hits[i], out[b + i]);
     }

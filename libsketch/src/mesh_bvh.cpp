@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "leaf_intersect.h"
+#include "packet_traversal.h"
 #include "prim_ref.h"
 #include "sketch/triangle.h"
 #include "wide_traversal.h"
@@ -85,19 +86,18 @@ struct Closest {
 /// new pruning bound.
 struct LeafTester {
   const float* vertices;
-  const std::uint32_t* ids;
   detail::LeafRay lr;
   float t_min;
   float t_max;
   Closest best;
 
-  LeafTester(const float* v, const std::uint32_t* i, const Ray& ray)
-      : vertices(v), ids(i), lr(WatertightRay(ray)), t_min(ray.t_min), t_max(ray.t_max) {}
+  LeafTester(const float* v, const Ray& ray)
+      : vertices(v), lr(WatertightRay(ray)), t_min(ray.t_min), t_max(ray.t_max) {}
 
   float operator()(std::uint32_t ref, float bound) {
     const std::uint32_t first = wide_leaf_first(ref);
     const std::uint32_t count = wide_leaf_count(ref);
-    const float* base = vertices + std::size_t(9) * first;
+    const float* base = vertices + std::size_t(detail::kLeafWords) * first;
     for (std::uint32_t g = 0; g < count; g += detail::kLeafLanes) {
       const int lanes = static_cast<int>(std::min<std::uint32_t>(count - g, detail::kLeafLanes));
       detail::LeafHits h;
@@ -105,7 +105,7 @@ struct LeafTester {
       while (mask) {
         const int i = __builtin_ctz(mask);
         mask &= mask - 1;
-        const std::uint32_t k = ids[first + g + i];
+        const std::uint32_t k = detail::leaf_triangle_id(base, count, g + i);
         if (!best.improves(h.t[i], k)) continue;
         best.hit = {h.t[i], k, h.b1[i], h.b2[i]};
         best.leaf = ref;
@@ -118,22 +118,25 @@ struct LeafTester {
 };
 
 /// Starts loading a leaf's vertices and triangle ids.
-void prefetch_leaf(const float* vertices, const std::uint32_t* ids, std::uint32_t ref) {
+void prefetch_leaf(const float* vertices, std::uint32_t ref) {
   const std::uint32_t first = wide_leaf_first(ref), count = wide_leaf_count(ref);
-  const char* begin = reinterpret_cast<const char*>(vertices + std::size_t(9) * first);
-  const char* end = reinterpret_cast<const char*>(vertices + std::size_t(9) * (first + count));
+  const char* begin =
+      reinterpret_cast<const char*>(vertices + std::size_t(detail::kLeafWords) * first);
+  const char* end =
+      reinterpret_cast<const char*>(vertices + std::size_t(detail::kLeafWords) * (first + count));
   for (const char* p = begin; p < end; p += 64)
     _mm_prefetch(p, _MM_HINT_T0);
   _mm_prefetch(reinterpret_cast<const char*>(end - 1), _MM_HINT_T0);
-  _mm_prefetch(reinterpret_cast<const char*>(ids + first), _MM_HINT_T0);
 }
 
-/// Lays the leaves' vertices out structure-of-arrays (leaf_intersect.h).
+/// Lays out each leaf's vertices structure-of-arrays and its triangle ids (leaf_intersect.h).
 /// Each leaf belongs to one node, so nodes can be filled in parallel (`threads` as for the build).
-std::vector<float, HugePageAllocator<float>> leaf_vertices(
-    const TriangleMesh& mesh, const WideBvh& wide, const decltype(Bvh::primitive_indices)& ids,
-    int threads) {
-  std::vector<float, HugePageAllocator<float>> out(9 * ids.size() + detail::kLeafTailPadding, 0.0f);
+std::vector<float, HugePageAllocator<float>> leaf_data(const TriangleMesh& mesh,
+                                                       const WideBvh& wide,
+                                                       const decltype(Bvh::primitive_indices)& ids,
+                                                       int threads) {
+  std::vector<float, HugePageAllocator<float>> out(
+      detail::kLeafWords * ids.size() + detail::kLeafTailPadding, 0.0f);
   auto fill = [&](std::size_t begin, std::size_t end) {
     for (std::size_t n = begin; n < end; ++n) {
       const WideNode& node = wide.nodes[n];
@@ -141,12 +144,13 @@ std::vector<float, HugePageAllocator<float>> leaf_vertices(
         const std::uint32_t ref = node.child[slot];
         if (!(node.valid >> slot & 1) || !wide_is_leaf(ref)) continue;
         const std::uint32_t first = wide_leaf_first(ref), count = wide_leaf_count(ref);
-        float* base = out.data() + std::size_t(9) * first;
+        float* base = out.data() + std::size_t(detail::kLeafWords) * first;
         for (std::uint32_t i = 0; i < count; ++i) {
           const auto& t = mesh.triangles[ids[first + i]];
           for (int j = 0; j < 3; ++j)
             for (int a = 0; a < 3; ++a)
               base[(3 * j + a) * count + i] = mesh.positions[t[j]][a];
+          detail::set_leaf_triangle_id(base, count, i, ids[first + i]);
         }
       }
     }
@@ -168,13 +172,11 @@ MeshBvh::MeshBvh(const TriangleMesh& mesh, const Options& options)
     : mesh_(&mesh), options_(options) {
   Bvh binary = build_for(mesh, options);
   wide_ = build_wide(binary);
-  leaf_vertices_ = leaf_vertices(mesh, wide_, binary.primitive_indices, options.build_threads);
+  leaves_ = leaf_data(mesh, wide_, binary.primitive_indices, options.build_threads);
+  slots_ = binary.primitive_indices.size();
   if (options.keep_binary_tree) {
-    ids_ = binary.primitive_indices;
     bvh_ = std::move(binary);
     std::call_once(binary_once_, [] {});
-  } else {
-    ids_ = std::move(binary.primitive_indices);
   }
 }
 
@@ -189,19 +191,18 @@ std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray) const {
 }
 
 std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray, std::uint64_t& hint) const {
-  LeafTester leaf(leaf_vertices_.data(), ids_.data(), ray);
+  LeafTester leaf(leaves_.data(), ray);
   float bound = ray.t_max;
   std::uint32_t skip = 0;
   // A hint is a leaf reference from an earlier call (anything else is ignored).
   const auto h = static_cast<std::uint32_t>(hint);
   if (hint == h && wide_is_leaf(h) &&
-      std::uint64_t(wide_leaf_first(h)) + wide_leaf_count(h) <= ids_.size()) {
+      std::uint64_t(wide_leaf_first(h)) + wide_leaf_count(h) <= slots_) {
     bound = leaf(h, bound);
     skip = h;
   }
-  detail::traverse_wide_closest(wide_, ray, bound, skip, leaf, [&](std::uint32_t ref) {
-    prefetch_leaf(leaf_vertices_.data(), ids_.data(), ref);
-  });
+  detail::traverse_wide_closest(wide_, ray, bound, skip, leaf,
+                                [&](std::uint32_t ref) { prefetch_leaf(leaves_.data(), ref); });
   hint = leaf.best.found ? leaf.best.leaf : 0;
   if (!leaf.best.found) return std::nullopt;
   return leaf.best.hit;
@@ -214,14 +215,38 @@ void MeshBvh::closest_hits(std::span<const Ray> rays, std::span<std::optional<Me
   detail::traverse_wide_closest_stream(
       wide_, rays.size(),
       [&](int slot, std::size_t i) -> const Ray& {
-        new (&testers[slot]) LeafTester(leaf_vertices_.data(), ids_.data(), rays[i]);
+        new (&testers[slot]) LeafTester(leaves_.data(), rays[i]);
         return rays[i];
       },
       [&](int slot, std::uint32_t ref, float bound) { return testers[slot](ref, bound); },
-      [&](std::uint32_t ref) { prefetch_leaf(leaf_vertices_.data(), ids_.data(), ref); },
+      [&](std::uint32_t ref) { prefetch_leaf(leaves_.data(), ref); },
       [&](int slot, std::size_t i) {
         const Closest& b = testers[slot].best;
         out[i] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
+      });
+}
+
+void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
+                                    std::span<std::optional<MeshHit>> out) const {
+  constexpr int kP = detail::kPacketSize;
+  // LeafTester has no default constructor: the lanes' testers live in raw storage.
+  alignas(LeafTester) unsigned char storage[detail::kPacketLanes * kP * sizeof(LeafTester)];
+  auto* testers = reinterpret_cast<LeafTester*>(storage);
+  detail::traverse_wide_packets(
+      wide_, rays,
+      [&](int lane, std::size_t first, int count) {
+        for (int j = 0; j < count; ++j)
+          new (&testers[lane * kP + j]) LeafTester(leaves_.data(), rays[first + j]);
+      },
+      [&](int lane, int j, std::uint32_t ref, float bound) {
+        return testers[lane * kP + j](ref, bound);
+      },
+      [&](std::uint32_t ref) { prefetch_leaf(leaves_.data(), ref); },
+      [&](int lane, std::size_t first, int count) {
+        for (int j = 0; j < count; ++j) {
+          const Closest& b = testers[lane * kP + j].best;
+          out[first + j] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
+        }
       });
 }
 
@@ -230,7 +255,7 @@ bool MeshBvh::any_hit(const Ray& ray) const {
   return detail::traverse_wide_any(wide_, ray, [&](std::uint32_t ref) {
     const std::uint32_t first = wide_leaf_first(ref);
     const std::uint32_t count = wide_leaf_count(ref);
-    const float* base = leaf_vertices_.data() + std::size_t(9) * first;
+    const float* base = leaves_.data() + std::size_t(detail::kLeafWords) * first;
     for (std::uint32_t g = 0; g < count; g += detail::kLeafLanes) {
       const int lanes = static_cast<int>(std::min<std::uint32_t>(count - g, detail::kLeafLanes));
       detail::LeafHits h;
@@ -249,8 +274,7 @@ BvhStats MeshBvh::stats() const {
 std::size_t MeshBvh::memory_bytes() const {
   return bvh_.nodes.capacity() * sizeof(BvhNode) +
          bvh_.primitive_indices.capacity() * sizeof(std::uint32_t) +
-         wide_.nodes.capacity() * sizeof(WideNode) + ids_.capacity() * sizeof(std::uint32_t) +
-         leaf_vertices_.capacity() * sizeof(float);
+         wide_.nodes.capacity() * sizeof(WideNode) + leaves_.capacity() * sizeof(float);
 }
 
 std::optional<MeshHit> closest_hit_brute_force(const TriangleMesh& mesh, const Ray& ray) {

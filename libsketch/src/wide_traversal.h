@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "float8.h"
 #include "sketch/bbox.h"
 #include "sketch/ray.h"
 #include "sketch/wide_bvh.h"
@@ -46,62 +47,36 @@ struct WideRay {
 // own pair's contribution: the test can only keep more boxes than slab_test, never fewer, and
 // the closest hit does not depend on which extra boxes are visited.
 
+/// Child s's plane in WideNode::q's row at byte offset `off` (axis `a`), decoded as
+/// WideNode::plane for all eight slots.
+inline Float8 decode_row(const WideNode& node, std::uint32_t off, int a) {
+  const Float8 q = Float8::from_bytes(&node.q[0][0] + off);
+  return Float8::set1(node.origin[a]) +
+         q * Float8::set1_bits(WideNode::spacing_bits(node.exponent[a]));
+}
+
+/// The slab test on eight boxes given the distances to their near and far planes on each axis:
+/// the entry distances into `t_near`, and all-ones lanes for the boxes entered within
+/// [t_min, t_max].
+inline Float8 slab_entered(const Float8 (&near)[3], const Float8 (&far)[3], float t_min,
+                           float t_max, Float8& t_near) {
+  t_near = max(max(near[0], near[1]), max(near[2], Float8::set1(t_min)));
+  const Float8 tf = min(min(far[0], far[1]), min(far[2], Float8::set1(t_max)));
+  return t_near <= tf;
+}
+
 /// Bit s set when the ray enters child s's box with t in [t_min, t_max]; t_near[s] is where.
 inline unsigned intersect_children(const WideNode& node, const WideRay& r, float t_min, float t_max,
                                    float* t_near) {
-  const unsigned char* rows = &node.q[0][0];
-  // spacing(a) as a float from its exponent bits, as WideNode::spacing.
-  auto spacing_bits = [&](int a) {
-    return static_cast<int>(WideNode::spacing_bits(node.exponent[a]));
-  };
-#if defined(__AVX__)
-  auto plane = [&](std::uint32_t off, int a) {
-    const __m256 q = _mm256_cvtepi32_ps(
-        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(rows + off))));
-    const __m256 sp = _mm256_castsi256_ps(_mm256_set1_epi32(spacing_bits(a)));
-    return _mm256_add_ps(_mm256_set1_ps(node.origin[a]), _mm256_mul_ps(q, sp));
-  };
-  auto near = [&](int a) {
-    return _mm256_mul_ps(_mm256_sub_ps(plane(r.near_row[a], a), _mm256_set1_ps(r.origin[a])),
-                         _mm256_set1_ps(r.inv[a]));
-  };
-  auto far = [&](int a) {
-    return _mm256_mul_ps(_mm256_sub_ps(plane(r.far_row[a], a), _mm256_set1_ps(r.origin[a])),
-                         _mm256_set1_ps(r.inv_far[a]));
-  };
-  const __m256 tn =
-      _mm256_max_ps(_mm256_max_ps(near(0), near(1)), _mm256_max_ps(near(2), _mm256_set1_ps(t_min)));
-  const __m256 tf =
-      _mm256_min_ps(_mm256_min_ps(far(0), far(1)), _mm256_min_ps(far(2), _mm256_set1_ps(t_max)));
-  _mm256_storeu_ps(t_near, tn);
-  const auto mask = static_cast<unsigned>(_mm256_movemask_ps(_mm256_cmp_ps(tn, tf, _CMP_LE_OQ)));
-#else
-  unsigned mask = 0;
-  for (int half = 0; half < 2; ++half) {
-    const std::uint32_t off = 4 * half;
-    auto plane = [&](std::uint32_t o, int a) {
-      std::int32_t four;
-      std::memcpy(&four, rows + o + off, sizeof four);
-      const __m128 q = _mm_cvtepi32_ps(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(four)));
-      const __m128 sp = _mm_castsi128_ps(_mm_set1_epi32(spacing_bits(a)));
-      return _mm_add_ps(_mm_set1_ps(node.origin[a]), _mm_mul_ps(q, sp));
-    };
-    auto near = [&](int a) {
-      return _mm_mul_ps(_mm_sub_ps(plane(r.near_row[a], a), _mm_set1_ps(r.origin[a])),
-                        _mm_set1_ps(r.inv[a]));
-    };
-    auto far = [&](int a) {
-      return _mm_mul_ps(_mm_sub_ps(plane(r.far_row[a], a), _mm_set1_ps(r.origin[a])),
-                        _mm_set1_ps(r.inv_far[a]));
-    };
-    const __m128 tn =
-        _mm_max_ps(_mm_max_ps(near(0), near(1)), _mm_max_ps(near(2), _mm_set1_ps(t_min)));
-    const __m128 tf =
-        _mm_min_ps(_mm_min_ps(far(0), far(1)), _mm_min_ps(far(2), _mm_set1_ps(t_max)));
-    _mm_storeu_ps(t_near + off, tn);
-    mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_cmple_ps(tn, tf))) << off;
+  Float8 near[3], far[3];
+  for (int a = 0; a < 3; ++a) {
+    const Float8 o = Float8::set1(r.origin[a]);
+    near[a] = (decode_row(node, r.near_row[a], a) - o) * Float8::set1(r.inv[a]);
+    far[a] = (decode_row(node, r.far_row[a], a) - o) * Float8::set1(r.inv_far[a]);
   }
-#endif
+  Float8 tn;
+  const unsigned mask = slab_entered(near, far, t_min, t_max, tn).mask();
+  tn.store(t_near);
   return mask & node.valid;
 }
 

@@ -2,8 +2,12 @@
 // force: the same closest hit (t and triangle), on random, edge-aimed and stroke-like rays.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
 #include <optional>
 #include <random>
+#include <span>
 #include <vector>
 
 #include "sketch/bvh.h"
@@ -228,16 +232,17 @@ TEST(StrokeCaster, EqualsPlainClosestHitAsDoesTheStream) {
   }
 }
 
-TEST(MeshBvh, StreamOfAnyLengthEqualsOneByOne) {
-  // Fewer rays than the stream has slots, one more than a multiple, and so on: every ray is
-  // answered once, in its own place.
-  const TriangleMesh sphere = uv_sphere(24, 48, 1.0f);
-  const MeshBvh mb(sphere);
-  const std::vector<Ray> all = random_rays(40, 5);
-  for (std::size_t n : {0u, 1u, 3u, 7u, 8u, 9u, 17u, 40u}) {
+using Batch = void (MeshBvh::*)(std::span<const Ray>, std::span<std::optional<MeshHit>>) const;
+
+/// (mb.*batch) on the first n of `all` for each n: every ray is answered once, in its own place,
+/// as closest_hit answers it, and nothing past the rays is written; on an empty mesh, all miss.
+void expect_any_length_answered_in_place(const MeshBvh& mb, Batch batch,
+                                         const std::vector<Ray>& all,
+                                         std::initializer_list<std::size_t> lengths) {
+  for (const std::size_t n : lengths) {
     const std::span<const Ray> rays(all.data(), n);
     std::vector<std::optional<MeshHit>> out(n + 1, MeshHit{-7.0f, 12345, 0, 0});
-    mb.closest_hits(rays, out);
+    (mb.*batch)(rays, out);
     for (std::size_t i = 0; i < n; ++i)
       expect_same(out[i], mb.closest_hit(rays[i]), static_cast<int>(i));
     ASSERT_TRUE(out[n].has_value());  // past the rays: untouched
@@ -245,10 +250,73 @@ TEST(MeshBvh, StreamOfAnyLengthEqualsOneByOne) {
   }
   const TriangleMesh empty;
   const MeshBvh none(empty);
-  std::vector<std::optional<MeshHit>> out(3, MeshHit{1, 1, 0, 0});
-  none.closest_hits(std::span<const Ray>(all.data(), 3), out);
-  for (const auto& h : out)
-    EXPECT_FALSE(h.has_value());
+  std::vector<std::optional<MeshHit>> out(20, MeshHit{1, 1, 0, 0});
+  (none.*batch)(std::span<const Ray>(all.data(), std::min<std::size_t>(20, all.size())), out);
+  for (std::size_t i = 0; i < std::min<std::size_t>(20, all.size()); ++i)
+    EXPECT_FALSE(out[i].has_value()) << i;
+}
+
+TEST(MeshBvh, StreamOfAnyLengthEqualsOneByOne) {
+  // Fewer rays than the stream has slots, one more than a multiple, and so on.
+  const TriangleMesh sphere = uv_sphere(24, 48, 1.0f);
+  const MeshBvh mb(sphere);
+  expect_any_length_answered_in_place(mb, &MeshBvh::closest_hits, random_rays(40, 5),
+                                      {0, 1, 3, 7, 8, 9, 17, 40});
+}
+
+TEST(MeshBvh, PacketsEqualOneByOneWhateverTheRays) {
+  const TriangleMesh sphere = uv_sphere(64, 128, 1.0f);
+  const TriangleMesh soup = triangle_soup(3000, 5);
+  const TriangleMesh g = grid(40);
+  for (const TriangleMesh* mesh : {&sphere, &soup, &g}) {
+    const MeshBvh mb(*mesh);
+    std::mt19937 rng(3);
+    std::normal_distribution<float> normal(0, 1);
+    std::uniform_real_distribution<float> u(0, 1);
+    std::vector<Ray> rays;
+    // From a point inside the sphere in every direction, so that the direction signs change
+    // from one ray to the next, with bounds of every kind side by side: some rays end before
+    // the surface, some start beyond their nearest hit.
+    const Vec3f inside{0.1f, -0.2f, 0.3f};
+    for (int i = 0; i < 2000; ++i) {
+      Ray r{inside, {normal(rng), normal(rng), normal(rng)}};
+      if (i % 3 == 1) r.t_max = 0.5f + u(rng);
+      if (i % 5 == 2) r.t_min = u(rng);
+      rays.push_back(r);
+    }
+    // Runs of nearby directions from one eye, as a stroke, cut now and then by a ray from
+    // elsewhere, and edge-aimed rays from another eye (ties between neighbours).
+    const Vec3f eye{0.3f, 0.2f, 3.0f};
+    const std::vector<Ray> others = random_rays(200, 8);
+    for (int i = 0; i < 2000; ++i) {
+      const float s = static_cast<float>(i) * 0.003f;
+      const Vec3f target{0.6f * std::sin(5 * s) + 0.5f, 0.6f * std::cos(3 * s) + 0.5f, 0};
+      rays.push_back({eye, target - eye});
+      if (i % 11 == 0) rays.push_back(others[i / 11]);
+    }
+    for (const Ray& r : edge_rays(g, 2000, 4))
+      rays.push_back(r);
+
+    std::vector<std::optional<MeshHit>> out(rays.size());
+    mb.closest_hits_coherent(rays, out);
+    for (int i = 0; i < static_cast<int>(rays.size()); ++i) {
+      const auto one = mb.closest_hit(rays[i]);
+      expect_same(out[i], one, i);
+      if (i % 7 == 0) expect_same(one, closest_hit_brute_force(*mesh, rays[i]), i);
+    }
+  }
+}
+
+TEST(MeshBvh, PacketsOfAnyLengthEqualOneByOne) {
+  // Fewer rays than one packet, one more than the packets of all lanes, and so on.
+  const TriangleMesh sphere = uv_sphere(24, 48, 1.0f);
+  const MeshBvh mb(sphere);
+  std::vector<Ray> all;
+  const Vec3f eye{0.2f, 0.1f, 2.0f};
+  for (int i = 0; i < 70; ++i)
+    all.push_back({eye, Vec3f{0.01f * static_cast<float>(i) - 0.3f, 0.2f, 0} - eye});
+  expect_any_length_answered_in_place(mb, &MeshBvh::closest_hits_coherent, all,
+                                      {0, 1, 2, 7, 8, 9, 31, 32, 33, 70});
 }
 
 }  // namespace

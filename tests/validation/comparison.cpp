@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <vector>
 
 #include "sketch/triangle.h"
 
@@ -295,15 +296,23 @@ BruteForceFigures compare_brute_force(const MeshBvh& bvh, const RaySet& set, std
     }
   }
   f.ms = ms_since(start);
-  // The hinted query, as StrokeCaster chains it along a stroke, must give the same answers.
+  // The hinted query, as StrokeCaster chains it along a stroke, and the packets, as it casts a
+  // whole stroke, must give the same answers.
+  std::vector<std::optional<MeshHit>> packets(set.rays.size());
+  bvh.closest_hits_coherent(set.rays, packets);
   std::uint64_t hint = 0;
-  for (const Ray& ray : set.rays) {
+  for (std::size_t i = 0; i < set.rays.size(); ++i) {
+    const Ray& ray = set.rays[i];
     const auto a = bvh.closest_hit(ray);
     const auto b = bvh.closest_hit(ray, hint);
     ++f.hinted_rays;
     if (!same_hit(a, b)) {
       ++f.hinted_mismatches;
       note(f.reproducers, describe("hinted", a, b), ray);
+    }
+    if (!same_hit(a, packets[i])) {
+      ++f.hinted_mismatches;
+      note(f.reproducers, describe("packets", a, packets[i]), ray);
     }
   }
   return f;

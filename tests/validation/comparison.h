@@ -97,9 +97,10 @@ void print_figures_header();
 void print_figures(const Figures& f);
 
 /// BVH closest hit against closest_hit_brute_force on the first `count` rays of the set, and
-/// the hinted closest_hit (the hint chained from ray to ray, as along a stroke) against the
-/// plain one on all of them. Both promise the same answer bit for bit: the smallest t, and of
-/// equal t the lowest triangle id, whatever the order of the tests.
+/// the hinted closest_hit (the hint chained from ray to ray, as along a stroke) and the packets
+/// of closest_hits_coherent against the plain one on all of them (a mismatch of either counts
+/// in hinted_mismatches). All promise the same answer bit for bit: the smallest t, and of equal
+/// t the lowest triangle id, whatever the order of the tests.
 struct BruteForceFigures {
   std::size_t rays = 0;
   std::size_t hits = 0;

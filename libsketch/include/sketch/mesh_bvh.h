@@ -68,6 +68,12 @@ class MeshBvh {
   /// prefetches the node or leaf its ray visits next, so the cache misses of the eight overlap
   /// instead of each ray waiting on its own chain of dependent loads.
   void closest_hits(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) const;
+  /// closest_hit of each ray, in order (out.size() >= rays.size()), fastest on coherent rays
+  /// that leave one origin, such as a stroke's samples: runs of up to eight consecutive rays
+  /// with the same origin and direction signs are traced as one packet, each node fetched and
+  /// decoded once for the run. Any rays are allowed; only the speed depends on the coherence.
+  void closest_hits_coherent(std::span<const Ray> rays,
+                             std::span<std::optional<MeshHit>> out) const;
   /// True if anything is hit with t in (ray.t_min, ray.t_max).
   bool any_hit(const Ray& ray) const;
 
@@ -78,7 +84,7 @@ class MeshBvh {
   const WideBvh& wide() const { return wide_; }
   const TriangleMesh& mesh() const { return *mesh_; }
   BvhStats stats() const;
-  /// Bytes of the acceleration structure: wide nodes, triangle ids and vertices in leaf order,
+  /// Bytes of the acceleration structure: wide nodes, vertices and triangle ids in leaf order,
   /// and the binary tree while it is kept. The mesh's own arrays are not counted.
   std::size_t memory_bytes() const;
 
@@ -86,10 +92,9 @@ class MeshBvh {
   const TriangleMesh* mesh_;
   Options options_;
   WideBvh wide_;
-  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>>
-      ids_;  ///< triangle id of each leaf slot
-  /// Vertices in leaf order, each leaf structure-of-arrays (see src/leaf_intersect.h).
-  std::vector<float, HugePageAllocator<float>> leaf_vertices_;
+  /// Each leaf's vertices structure-of-arrays, then its triangle ids (see src/leaf_intersect.h).
+  std::vector<float, HugePageAllocator<float>> leaves_;
+  std::size_t slots_ = 0;  ///< primitive slots: triangles in the leaves
   mutable std::once_flag binary_once_;
   mutable Bvh bvh_;
 };

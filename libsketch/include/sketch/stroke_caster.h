@@ -1,8 +1,10 @@
 // Casting the samples of a pen stroke. Consecutive samples come from one eye and land close
-// together, so each ray first tests the leaf where the previous one hit, and a hit there bounds
-// the search. The answers are exactly MeshBvh::closest_hit's. (MeshBvh::closest_hits, which
-// interleaves eight rays, is faster on unrelated rays but was measured slower on a stroke's
-// 1.5 px samples: see docs/performance.md.)
+// together. One sample at a time (as the pen moves), each ray first tests the leaf where the
+// previous one hit, and a hit there bounds the search. A whole stroke at once (a replay, a
+// refit) is traced in packets of consecutive samples, which share every node fetch and decode
+// (MeshBvh::closest_hits_coherent): on the bench's strokes over the dragon that is about 1.6
+// times as fast as one sample at a time (docs/performance.md). Either way the answers are
+// exactly MeshBvh::closest_hit's.
 #pragma once
 
 #include <cstdint>
@@ -20,10 +22,9 @@ class StrokeCaster {
 
   /// bvh.closest_hit(ray), starting from the previous hit.
   std::optional<MeshHit> cast(const Ray& ray) { return bvh_->closest_hit(ray, hint_); }
-  /// cast() of each ray, in order (out.size() >= rays.size()).
-  void cast(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) {
-    for (std::size_t i = 0; i < rays.size(); ++i)
-      out[i] = cast(rays[i]);
+  /// cast() of each ray, in order (out.size() >= rays.size()), traced in packets.
+  void cast(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) const {
+    bvh_->closest_hits_coherent(rays, out);
   }
   /// Forgets the previous hit (a new stroke far from the last one; never needed for
   /// correctness).

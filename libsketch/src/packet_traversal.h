@@ -1,0 +1,227 @@
+// Internal: closest-hit traversal of a packet of up to eight rays that leave one origin with
+// the same direction signs, such as consecutive samples of a pen stroke (every ray of a stroke
+// leaves the eye).
+//
+// A node is fetched and decoded once for the whole packet, and because the rays share their
+// origin, the decoded planes minus the origin are shared too: each ray then only scales them by
+// its inverse direction and reduces them, the same operations in the same order as its
+// single-ray test (intersect_children), so each ray enters exactly the boxes that test would
+// enter with the same bound. Children are pushed with the set of rays that entered them and the
+// nearest entry distance among those rays, and every pushed child is prefetched at once, so the
+// cache misses of different rays of the packet overlap.
+//
+// Each ray keeps its own pruning bound. The packet visits nodes in its own order, so a ray's
+// bound at a node may be looser than in its single-ray traversal (it may test more leaves), never
+// tighter than its final hit allows: the leaf holding its closest hit is reached, and since the
+// closest hit is defined by (t, triangle id) alone, the answers are the single-ray answers.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <span>
+
+#include "float8.h"
+#include "sketch/ray.h"
+#include "sketch/wide_bvh.h"
+#include "wide_traversal.h"
+
+namespace sketch::detail {
+
+inline constexpr int kPacketSize = 8;
+
+/// Can rays a and b share a packet: the same origin, bit for bit, and the same sign of the
+/// direction on every axis (so the same near and far planes)?
+inline bool same_packet(const Ray& a, const Ray& b) {
+  if (std::memcmp(&a.origin, &b.origin, sizeof a.origin) != 0) return false;
+  for (int k = 0; k < 3; ++k)
+    if (std::signbit(a.direction[k]) != std::signbit(b.direction[k])) return false;
+  return true;
+}
+
+/// Transposes an 8x8 bit matrix held as eight bytes: bit j of byte i moves to bit i of byte j.
+inline std::uint64_t transpose_bits(std::uint64_t x) {
+  std::uint64_t t = (x ^ (x >> 7)) & 0x00AA00AA00AA00AAull;
+  x ^= t ^ (t << 7);
+  t = (x ^ (x >> 14)) & 0x0000CCCC0000CCCCull;
+  x ^= t ^ (t << 14);
+  t = (x ^ (x >> 28)) & 0x00000000F0F0F0F0ull;
+  x ^= t ^ (t << 28);
+  return x;
+}
+
+/// One packet's closest-hit traversal as a state that advances one node or leaf per step(), so
+/// that the steps of several packets can be interleaved (see ClosestWalk).
+class PacketWalk {
+ public:
+  /// Starts at the root for rays[0..count) (1 <= count <= kPacketSize, all same_packet as
+  /// rays[0]).
+  void reset(const Ray* rays, int count) {
+    const WideRay shared(rays[0]);
+    for (int a = 0; a < 3; ++a) {
+      origin_[a] = shared.origin[a];
+      near_row_[a] = static_cast<int>(shared.near_row[a] / kWideArity);
+      far_row_[a] = static_cast<int>(shared.far_row[a] / kWideArity);
+    }
+    for (int i = 0; i < kPacketSize; ++i) {
+      const Ray& ray = rays[i < count ? i : 0];
+      const WideRay r(ray);
+      for (int a = 0; a < 3; ++a) {
+        inv_[a][i] = r.inv[a];
+        inv_far_[a][i] = r.inv_far[a];
+      }
+      t_min_[i] = ray.t_min;
+      // Lanes past `count` never enter anything.
+      bound_[i] = i < count ? ray.t_max : -INFINITY;
+    }
+    stack_[0] = {0, -INFINITY, (1u << count) - 1};
+    top_ = 1;
+  }
+
+  /// Visits the next node or leaf: `leaf(i, ref, bound)` tests ray i against a leaf and returns
+  /// its new bound; every child pushed is prefetched (`prefetch_leaf(ref)` for a leaf). False
+  /// when the traversal is over.
+  template <typename LeafFn, typename PrefetchLeafFn>
+  bool step(const WideBvh& bvh, LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf) {
+    if (top_ == 0) return false;
+    const Entry e = stack_[--top_];
+    // A ray whose bound is below the nearest entry distance cannot enter.
+    const unsigned active = e.rays & ~(Float8::load(bound_) < Float8::set1(e.t)).mask();
+    if (active == 0) return true;
+    if (wide_is_leaf(e.ref)) {
+      for (unsigned m = active; m; m &= m - 1) {
+        const int i = __builtin_ctz(m);
+        bound_[i] = leaf(i, e.ref, bound_[i]);
+      }
+      return true;
+    }
+    const WideNode& node = bvh.nodes[e.ref];
+    Float8 plane[6];
+    for (int row = 0; row < 6; ++row) {
+      const int a = row % 3;
+      plane[row] = decode_row(node, static_cast<std::uint32_t>(row * kWideArity), a) -
+                   Float8::set1(origin_[a]);
+    }
+    std::uint64_t entered = 0;  // byte i: the children ray i enters
+    Float8 nearest = Float8::set1(INFINITY);
+    for (unsigned m = active; m; m &= m - 1) {
+      const int i = __builtin_ctz(m);
+      Float8 near[3], far[3];
+      for (int a = 0; a < 3; ++a) {
+        near[a] = plane[near_row_[a]] * Float8::set1(inv_[a][i]);
+        far[a] = plane[far_row_[a]] * Float8::set1(inv_far_[a][i]);
+      }
+      Float8 tn;
+      const Float8 in = slab_entered(near, far, t_min_[i], bound_[i], tn);
+      entered |= std::uint64_t(in.mask() & node.valid) << (8 * i);
+      // Only the rays that enter a child count towards its nearest entry.
+      nearest = min(nearest, Float8::select(in, tn, Float8::set1(INFINITY)));
+    }
+    if (entered != 0) push_children(bvh, node, transpose_bits(entered), nearest, prefetch_leaf);
+    return true;
+  }
+
+ private:
+  struct Entry {
+    std::uint32_t ref;
+    float t;        // the nearest entry distance of the rays that entered
+    unsigned rays;  // bit i: ray i entered
+  };
+
+  /// Pushes the entered children (byte s of `by_child`: the rays entering child s) far to near,
+  /// so that the nearest pops first, and prefetches each.
+  template <typename PrefetchLeafFn>
+  void push_children(const WideBvh& bvh, const WideNode& node, std::uint64_t by_child,
+                     Float8 nearest, PrefetchLeafFn&& prefetch_leaf) {
+    alignas(32) float tn[kWideArity];
+    nearest.store(tn);
+    std::uint64_t keys[kWideArity];
+    int n = 0;
+    for (int s = 0; s < kWideArity; ++s)
+      if ((by_child >> (8 * s)) & 0xff) keys[n++] = sort_key(tn[s], s);
+    for (int i = 1; i < n; ++i) {  // descending
+      const std::uint64_t k = keys[i];
+      int j = i;
+      for (; j > 0 && keys[j - 1] < k; --j)
+        keys[j] = keys[j - 1];
+      keys[j] = k;
+    }
+    for (int i = 0; i < n; ++i) {
+      const int s = static_cast<int>(keys[i] & (kWideArity - 1));
+      const std::uint32_t ref = node.child[s];
+      stack_[top_++] = {ref, tn[s], static_cast<unsigned>((by_child >> (8 * s)) & 0xff)};
+      if (wide_is_leaf(ref))
+        prefetch_leaf(ref);
+      else
+        prefetch(bvh, ref);
+    }
+  }
+
+  alignas(32) float inv_[3][kPacketSize];
+  alignas(32) float inv_far_[3][kPacketSize];
+  alignas(32) float t_min_[kPacketSize];
+  alignas(32) float bound_[kPacketSize];
+  float origin_[3];
+  int near_row_[3], far_row_[3];  // per axis, the near / far row of the decoded planes
+  int top_ = 0;
+  // As ClosestWalk's: the tree's depth is bounded, and a node pushes at most eight children.
+  Entry stack_[8 * 64];
+};
+
+/// Packets traced kPacketLanes at a time with their steps interleaved, so that one packet's
+/// cache misses overlap the others' work: lane k takes the k-th of kPacketLanes equal runs of
+/// the rays (coherent rays stay coherent within a lane) and cuts it into packets of up to
+/// kPacketSize consecutive same_packet rays. `start(lane, first, count)` is called before the
+/// packet rays[first, first + count) is traced in `lane`, `leaf(lane, j, ref, bound)` tests its
+/// ray j against a leaf, `finish(lane, first, count)` after it, and `prefetch_leaf(ref)` starts
+/// loading a leaf's data. Measured on a stroke's rays (docs/performance.md): two lanes are much
+/// faster than one, four faster still, more about the same.
+inline constexpr int kPacketLanes = 4;
+
+template <typename StartFn, typename LeafFn, typename PrefetchLeafFn, typename FinishFn>
+void traverse_wide_packets(const WideBvh& bvh, std::span<const Ray> rays, StartFn&& start,
+                           LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf, FinishFn&& finish) {
+  PacketWalk walks[kPacketLanes];
+  std::size_t next[kPacketLanes], end[kPacketLanes], first[kPacketLanes];
+  int count[kPacketLanes];
+  // Starts lane k's next packet; false when the lane's run is done.
+  auto begin_packet = [&](int k) {
+    if (next[k] == end[k]) return false;
+    const std::size_t i = next[k];
+    std::size_t e = i + 1;
+    while (e < end[k] && e - i < kPacketSize && same_packet(rays[i], rays[e]))
+      ++e;
+    first[k] = i;
+    count[k] = static_cast<int>(e - i);
+    next[k] = e;
+    start(k, i, count[k]);
+    walks[k].reset(rays.data() + i, count[k]);
+    return true;
+  };
+  unsigned active = 0;
+  for (int k = 0; k < kPacketLanes; ++k) {
+    next[k] = rays.size() * k / kPacketLanes;
+    end[k] = rays.size() * (k + 1) / kPacketLanes;
+    if (begin_packet(k)) active |= 1u << k;
+  }
+  if (bvh.nodes.empty()) {  // nothing to visit: every packet is over at once
+    for (int k = 0; k < kPacketLanes; ++k)
+      for (bool more = (active >> k & 1) != 0; more; more = begin_packet(k))
+        finish(k, first[k], count[k]);
+    return;
+  }
+  while (active) {
+    for (unsigned m = active; m; m &= m - 1) {
+      const int k = __builtin_ctz(m);
+      auto lane_leaf = [&](int j, std::uint32_t ref, float bound) {
+        return leaf(k, j, ref, bound);
+      };
+      if (walks[k].step(bvh, lane_leaf, prefetch_leaf)) continue;
+      finish(k, first[k], count[k]);
+      if (!begin_packet(k)) active &= ~(1u << k);
+    }
+  }
+}
+
+}  // namespace sketch::detail
