@@ -101,8 +101,9 @@ double stroke_ms(const Engine& engine, const std::vector<Stroke>& strokes) {
   for (const Stroke& s : strokes) {
     const auto start = Clock::now();
     rays.clear();
+    const CameraRays camera(s.camera);
     for (const auto& p : s.points)
-      rays.push_back(s.camera.ray(p[0], p[1]).to_float());
+      rays.push_back(camera.ray(p[0], p[1]).to_float());
     engine.cast(rays, std::span(out).first(rays.size()));
     times.push_back(ms_since(start));
   }

@@ -163,9 +163,9 @@ RaySet make_ray_set(RayKind kind, const TriangleMesh& mesh, std::size_t count, s
     const std::size_t strokes = (count + kStrokeSamples - 1) / kStrokeSamples;
     for (std::size_t i = 0; i < strokes; ++i) {
       set.strokes.push_back(random_stroke(mesh, bvh, f, rng));
-      const Stroke& s = set.strokes.back();
-      for (const auto& p : s.points)
-        set.rays.push_back(s.camera.ray(p[0], p[1]).to_float());
+      const CameraRays camera(set.strokes.back().camera);
+      for (const auto& p : set.strokes.back().points)
+        set.rays.push_back(camera.ray(p[0], p[1]).to_float());
     }
   }
   return set;

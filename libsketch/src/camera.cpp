@@ -23,15 +23,26 @@ Camera::Frame Camera::frame() const {
 }
 
 RayD Camera::ray(double x, double y) const {
-  const Frame f = frame();
-  const double nx = 2.0 * x / viewport_width - 1.0;
-  const double ny = 2.0 * y / viewport_height - 1.0;
-  const double aspect = viewport_width / viewport_height;
-  if (parallel_projection) {
-    return {position + f.u * (nx * parallel_scale * aspect) + f.v * (ny * parallel_scale), f.w};
+  return CameraRays(*this).ray(x, y);
+}
+
+CameraRays::CameraRays(const Camera& camera)
+    : camera_(camera),
+      frame_(camera.frame()),
+      aspect_(camera.viewport_width / camera.viewport_height),
+      tan_half_angle_(half_angle_tan(camera.view_angle)) {}
+
+RayD CameraRays::ray(double x, double y) const {
+  const Camera& c = camera_;
+  const Camera::Frame& f = frame_;
+  const double nx = 2.0 * x / c.viewport_width - 1.0;
+  const double ny = 2.0 * y / c.viewport_height - 1.0;
+  if (c.parallel_projection) {
+    return {c.position + f.u * (nx * c.parallel_scale * aspect_) + f.v * (ny * c.parallel_scale),
+            f.w};
   }
-  const double h = half_angle_tan(view_angle);
-  return {position, normalize(f.w + f.u * (nx * h * aspect) + f.v * (ny * h))};
+  const double h = tan_half_angle_;
+  return {c.position, normalize(f.w + f.u * (nx * h * aspect_) + f.v * (ny * h))};
 }
 
 Vec3d Camera::to_display(const Vec3d& world) const {

@@ -24,7 +24,7 @@ struct Camera {
   Frame frame() const;
 
   /// Ray through display point (x, y): origin at the eye (perspective) or on the view plane
-  /// through the position (parallel); direction of unit length.
+  /// through the position (parallel); direction of unit length. For many points, CameraRays.
   RayD ray(double x, double y) const;
 
   /// World point -> display coordinates (x, y) and its depth along w. Inverse of ray().
@@ -35,6 +35,20 @@ struct Camera {
 
   /// Throws std::invalid_argument naming the first bad field.
   void validate() const;
+};
+
+/// The rays of one camera through many display points (a stroke's samples): the frame and the
+/// view angle's tangent are computed once. ray(x, y) equals Camera::ray(x, y) bit for bit.
+class CameraRays {
+ public:
+  explicit CameraRays(const Camera& camera);
+  RayD ray(double x, double y) const;
+
+ private:
+  Camera camera_;
+  Camera::Frame frame_;
+  double aspect_;
+  double tan_half_angle_;
 };
 
 }  // namespace sketch

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "sketch/camera.h"
@@ -40,18 +41,26 @@ class StrokeProjector {
   /// new sample's index; 0 when placement "first hit depth" finds its plane and places the
   /// samples that came before.
   std::size_t add(const PenSample& sample);
+  /// Adds samples as add() one by one would (the same points and pieces), with their rays
+  /// traced together (Scene::intersect_all): a whole stroke at once, as a replay or a refit.
+  void add_all(std::span<const PenSample> samples);
 
   const ProjectedStroke& result() const { return result_; }
   ProjectedStroke take() { return std::move(result_); }
 
  private:
   std::optional<SurfaceHit> on_view_plane(const RayD& ray, double depth) const;
-  std::optional<SurfaceHit> cast(const RayD& ray) const;
+  /// The hit of each ray for the placement (before the view plane of "first hit depth").
+  void cast(std::span<const RayD> rays, std::span<std::optional<SurfaceHit>> hits) const;
+  /// The rest of add(), given the sample's ray and its hit.
+  std::size_t place(const PenSample& sample, const RayD& ray,
+                    const std::optional<SurfaceHit>& hit);
   double depth_of(const Vec3d& p) const;
   void append(std::size_t index, const std::optional<SurfaceHit>& point, bool new_piece);
 
   const Scene& scene_;
   Camera camera_;
+  CameraRays rays_;
   StrokeSettings settings_;
   Camera::Frame frame_;
   SurfaceFilter mesh_filter_, plane_filter_, any_filter_;

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "sketch/affine_transform.h"
@@ -53,6 +54,10 @@ class Scene {
 
   /// Closest hit with t > 0 over the surfaces the filter allows.
   std::optional<SurfaceHit> intersect(const RayD& ray, const SurfaceFilter& filter = {}) const;
+  /// intersect() of each ray, in order (out.size() >= rays.size()), with the rays on each mesh
+  /// traced together (MeshBvh::closest_hits_coherent): much faster for a stroke's rays.
+  void intersect_all(std::span<const RayD> rays, std::span<std::optional<SurfaceHit>> out,
+                     const SurfaceFilter& filter = {}) const;
 
   /// The world point and normal of a recorded attachment, with the surface's current transform
   /// (a mesh point follows its mesh exactly). Returns nullopt when the attachment does not name
@@ -70,8 +75,8 @@ class Scene {
     DrawingPlane plane;
   };
   const Surface& at(int surface) const;
-  std::optional<SurfaceHit> hit_mesh(int index, const Surface& s, const RayD& ray,
-                                     double t_max) const;
+  /// `ray` in the mesh's own frame, bounded by t_max when finite.
+  static Ray local_ray(const Surface& s, const RayD& ray, double t_max);
   SurfaceHit mesh_point(int index, const Surface& s, std::uint32_t triangle, double b1,
                         double b2) const;
   std::vector<Surface> surfaces_;

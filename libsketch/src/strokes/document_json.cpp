@@ -262,6 +262,7 @@ DrawnStroke stroke_from(const Json& j, const std::string& place, int meshes, int
     fail(np, "has " + std::to_string(normals->size()) + " entries for " + std::to_string(n) +
                  " samples");
   d.projection.points.resize(n);
+  const CameraRays rays(d.stroke.camera);
   for (std::size_t i = 0; i < n; ++i) {
     if (points[i].is_null() != attachments[i].is_null() ||
         (normals && (*normals)[i].is_null() != points[i].is_null()))
@@ -279,7 +280,7 @@ DrawnStroke stroke_from(const Json& j, const std::string& place, int meshes, int
     if (on_mesh && h.triangle < 0) fail(at(a, 1), "a point on a mesh needs its triangle");
     if (!on_mesh && h.triangle != -1) fail(at(a, 1), "only points on meshes have triangles");
     if (normals) h.normal = vec3((*normals)[i], at(np, i));
-    const RayD ray = d.stroke.camera.ray(d.stroke.samples[i].x, d.stroke.samples[i].y);
+    const RayD ray = rays.ray(d.stroke.samples[i].x, d.stroke.samples[i].y);
     h.t = length(h.point - ray.origin);
     d.projection.points[i] = h;
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace sketch {
 
@@ -12,7 +13,7 @@ std::size_t ProjectedStroke::hit_count() const {
 
 StrokeProjector::StrokeProjector(const Scene& scene, const Camera& camera,
                                  const StrokeSettings& settings)
-    : scene_(scene), camera_(camera), settings_(settings), frame_(camera.frame()) {
+    : scene_(scene), camera_(camera), rays_(camera), settings_(settings), frame_(camera.frame()) {
   mesh_filter_ = SurfaceFilter::meshes_only();
   plane_filter_ = SurfaceFilter::planes_only();
   mesh_filter_.only = plane_filter_.only = any_filter_.only = settings.surfaces;
@@ -36,19 +37,24 @@ std::optional<SurfaceHit> StrokeProjector::on_view_plane(const RayD& ray, double
   return h;
 }
 
-std::optional<SurfaceHit> StrokeProjector::cast(const RayD& ray) const {
+void StrokeProjector::cast(std::span<const RayD> rays,
+                           std::span<std::optional<SurfaceHit>> hits) const {
   switch (settings_.placement) {
     case Placement::meshes:
-      return scene_.intersect(ray, mesh_filter_);
+      scene_.intersect_all(rays, hits, mesh_filter_);
+      return;
     case Placement::plane:
-      return scene_.intersect(ray, plane_filter_);
+      scene_.intersect_all(rays, hits, plane_filter_);
+      return;
     case Placement::meshes_then_plane:
-      if (auto h = scene_.intersect(ray, mesh_filter_)) return h;
-      return scene_.intersect(ray, plane_filter_);
+      scene_.intersect_all(rays, hits, mesh_filter_);
+      for (std::size_t i = 0; i < rays.size(); ++i)
+        if (!hits[i]) hits[i] = scene_.intersect(rays[i], plane_filter_);
+      return;
     case Placement::first_hit_depth:
-      return scene_.intersect(ray, any_filter_);
+      scene_.intersect_all(rays, hits, any_filter_);
+      return;
   }
-  return std::nullopt;
 }
 
 void StrokeProjector::append(std::size_t index, const std::optional<SurfaceHit>& point,
@@ -67,17 +73,41 @@ void StrokeProjector::append(std::size_t index, const std::optional<SurfaceHit>&
 }
 
 std::size_t StrokeProjector::add(const PenSample& sample) {
+  const RayD ray = rays_.ray(sample.x, sample.y);
+  std::optional<SurfaceHit> hit;
+  // Once "first hit depth" has its plane, no sample needs the scene.
+  if (!(settings_.placement == Placement::first_hit_depth && view_depth_))
+    cast(std::span(&ray, 1), std::span(&hit, 1));
+  return place(sample, ray, hit);
+}
+
+void StrokeProjector::add_all(std::span<const PenSample> samples) {
+  if (settings_.placement == Placement::first_hit_depth) {
+    // Only the samples up to the first hit need the scene.
+    for (const PenSample& s : samples)
+      add(s);
+    return;
+  }
+  std::vector<RayD> rays(samples.size());
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    rays[i] = rays_.ray(samples[i].x, samples[i].y);
+  std::vector<std::optional<SurfaceHit>> hits(samples.size());
+  cast(rays, hits);
+  for (std::size_t i = 0; i < samples.size(); ++i)
+    place(samples[i], rays[i], hits[i]);
+}
+
+std::size_t StrokeProjector::place(const PenSample& sample, const RayD& ray,
+                                   const std::optional<SurfaceHit>& hit) {
   const std::size_t index = samples_.size();
   samples_.push_back(sample);
   result_.points.emplace_back();
-  const RayD ray = camera_.ray(sample.x, sample.y);
 
   if (settings_.placement == Placement::first_hit_depth) {
     if (view_depth_) {
       append(index, on_view_plane(ray, *view_depth_), false);
       return index;
     }
-    auto hit = cast(ray);
     if (!hit) return index;
     // The plane is found: every sample so far lands on it.
     view_depth_ = depth_of(hit->point);
@@ -85,7 +115,7 @@ std::size_t StrokeProjector::add(const PenSample& sample) {
     piece_open_ = false;
     for (std::size_t i = 0; i < index; ++i) {
       const PenSample& s = samples_[i];
-      append(i, on_view_plane(camera_.ray(s.x, s.y), *view_depth_), false);
+      append(i, on_view_plane(rays_.ray(s.x, s.y), *view_depth_), false);
     }
     SurfaceHit on_plane = *hit;  // exactly on the plane by construction: keep it, unattached
     on_plane.surface = kViewPlane;
@@ -96,7 +126,6 @@ std::size_t StrokeProjector::add(const PenSample& sample) {
     return 0;
   }
 
-  auto hit = cast(ray);
   if (hit) {
     bool jump = false;
     const double depth = depth_of(hit->point);
@@ -122,8 +151,7 @@ std::size_t StrokeProjector::add(const PenSample& sample) {
 
 ProjectedStroke project_stroke(const Scene& scene, const Stroke& stroke) {
   StrokeProjector projector(scene, stroke.camera, stroke.settings);
-  for (const PenSample& s : stroke.samples)
-    projector.add(s);
+  projector.add_all(stroke.samples);
   return projector.take();
 }
 

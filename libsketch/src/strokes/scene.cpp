@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sketch {
 
@@ -89,42 +90,66 @@ SurfaceHit Scene::mesh_point(int index, const Surface& s, std::uint32_t triangle
   return h;
 }
 
-std::optional<SurfaceHit> Scene::hit_mesh(int index, const Surface& s, const RayD& ray,
-                                          double t_max) const {
+Ray Scene::local_ray(const Surface& s, const RayD& ray, double t_max) {
   // The direction is moved without normalising, so t means the same in both frames.
   const RayD local{s.inverse.apply_point(ray.origin), s.inverse.apply_vector(ray.direction)};
   Ray r = local.to_float();
   if (std::isfinite(t_max)) r.t_max = static_cast<float>(t_max);
-  const auto hit = s.bvh->closest_hit(r);
-  if (!hit) return std::nullopt;
-  SurfaceHit h = mesh_point(index, s, hit->triangle, hit->b1, hit->b2);
-  h.t = hit->t;
-  return h;
+  return r;
 }
 
 std::optional<SurfaceHit> Scene::intersect(const RayD& ray, const SurfaceFilter& filter) const {
-  std::optional<SurfaceHit> best;
-  double best_t = std::numeric_limits<double>::infinity();
+  std::optional<SurfaceHit> hit;
+  intersect_all(std::span(&ray, 1), std::span(&hit, 1), filter);
+  return hit;
+}
+
+void Scene::intersect_all(std::span<const RayD> rays, std::span<std::optional<SurfaceHit>> out,
+                          const SurfaceFilter& filter) const {
+  const std::size_t n = rays.size();
+  for (std::size_t k = 0; k < n; ++k)
+    out[k].reset();
+  // The best t so far of each ray bounds its search on the surfaces after.
+  auto best_t = [&](std::size_t k) {
+    return out[k] ? out[k]->t : std::numeric_limits<double>::infinity();
+  };
+  std::vector<Ray> local;
+  std::vector<std::optional<MeshHit>> mesh_hits;
   for (int i = 0; i < surface_count(); ++i) {
     const Surface& s = surfaces_[static_cast<std::size_t>(i)];
     if (!filter.allows(i, s.kind)) continue;
-    std::optional<SurfaceHit> h;
-    if (s.kind == SurfaceKind::mesh) {
-      h = hit_mesh(i, s, ray, best_t);
-    } else if (auto t = intersect_plane(ray, s.plane)) {
-      h = SurfaceHit{};
-      h->surface = i;
-      h->t = *t;
-      h->point = ray.at(*t);
-      h->normal = normalize(s.plane.normal);
+    if (s.kind == SurfaceKind::plane) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const auto t = intersect_plane(rays[k], s.plane);
+        if (!t || !(*t < best_t(k))) continue;
+        SurfaceHit h;
+        h.surface = i;
+        h.t = *t;
+        h.point = rays[k].at(*t);
+        h.normal = normalize(s.plane.normal);
+        out[k] = h;
+      }
+      continue;
     }
-    if (h && h->t < best_t) {
-      best_t = h->t;
-      best = h;
+    // A mesh: one ray alone as such, several in packets (a stroke's rays share the eye).
+    local.resize(n);
+    mesh_hits.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+      local[k] = local_ray(s, rays[k], best_t(k));
+    if (n == 1)
+      mesh_hits[0] = s.bvh->closest_hit(local[0]);
+    else
+      s.bvh->closest_hits_coherent(local, mesh_hits);
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& m = mesh_hits[k];
+      if (!m || !(m->t < best_t(k))) continue;
+      SurfaceHit h = mesh_point(i, s, m->triangle, m->b1, m->b2);
+      h.t = m->t;
+      out[k] = h;
     }
   }
-  if (best && dot(best->normal, ray.direction) > 0) best->normal = -best->normal;
-  return best;
+  for (std::size_t k = 0; k < n; ++k)
+    if (out[k] && dot(out[k]->normal, rays[k].direction) > 0) out[k]->normal = -out[k]->normal;
 }
 
 std::optional<SurfaceHit> Scene::reattach(const SurfaceHit& hit) const {

@@ -176,5 +176,46 @@ TEST(Projection, DisplayOffsetIsAFractionOfAPixelAlongTheNormal) {
   EXPECT_GT(shown.z, 0);
 }
 
+TEST(Projection, AllAtOnceEqualsSampleBySampleForEveryPlacement) {
+  // Two meshes that overlap in view (one moved, one in front of the other at places), a plane
+  // behind them, and a stroke that runs over both, off them and back: the packets of
+  // add_all must give every sample exactly the point add() gives it, and the same pieces.
+  Camera c = looking_down(6, 40);
+  c.position = {0.4, -1.5, 6};
+  c.view_up = {0.1, 1, 0};
+  Scene scene;
+  scene.add_mesh(sphere_mesh(24, 48, 1.2f), AffineTransform::translation({0.8, 0.2, 0.3}));
+  scene.add_mesh(grid_mesh(20, 1.5f), AffineTransform::translation({-0.5, 0, 1}) *
+                                          AffineTransform::rotation({0, 1, 0}, 30));
+  DrawingPlane floor;
+  floor.point = {0, 0, -3};
+  scene.add_plane(floor);
+  std::vector<PenSample> samples = wavy_samples(c, 400, 120);
+  for (int i = 0; i < 200; ++i)  // off the meshes to the right and back
+    samples.push_back({300 + 2.0 * i - (i > 100 ? 4.0 * (i - 100) : 0), 160, 1, 0, 0, 0.01 * i});
+  for (const Placement placement : {Placement::meshes, Placement::plane,
+                                    Placement::meshes_then_plane, Placement::first_hit_depth}) {
+    for (const OnMiss on_miss : {OnMiss::split, OnMiss::plane}) {
+      const Stroke stroke = make_stroke(c, samples, placement, on_miss);
+      StrokeProjector one(scene, c, stroke.settings);
+      for (const PenSample& sample : samples)
+        one.add(sample);
+      const ProjectedStroke a = one.take();
+      const ProjectedStroke b = project_stroke(scene, stroke);
+      ASSERT_EQ(a.points.size(), b.points.size());
+      EXPECT_EQ(a.pieces, b.pieces) << static_cast<int>(placement);
+      EXPECT_GT(a.hit_count(), 100u);
+      for (std::size_t i = 0; i < a.points.size(); ++i) {
+        ASSERT_EQ(a.points[i].has_value(), b.points[i].has_value()) << i;
+        if (!a.points[i]) continue;
+        EXPECT_EQ(a.points[i]->point, b.points[i]->point) << i;
+        EXPECT_EQ(a.points[i]->surface, b.points[i]->surface) << i;
+        EXPECT_EQ(a.points[i]->triangle, b.points[i]->triangle) << i;
+        EXPECT_EQ(a.points[i]->t, b.points[i]->t) << i;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sketch
