@@ -1,6 +1,6 @@
-// Internal: closest-hit traversal of a packet of up to eight rays that leave one origin with
-// the same direction signs, such as consecutive samples of a pen stroke (every ray of a stroke
-// leaves the eye).
+// Internal: closest-hit traversal of a packet of up to 32 rays that leave one origin with the
+// same direction signs, such as consecutive samples of a pen stroke (every ray of a stroke leaves
+// the eye).
 //
 // A node is fetched and decoded once for the whole packet, and because the rays share their
 // origin, the decoded planes minus the origin are shared too: each ray then only scales them by
@@ -29,7 +29,14 @@
 
 namespace sketch::detail {
 
-inline constexpr int kPacketSize = 8;
+/// Rays per packet. On the bench's strokes over the dragon, 16 measured about 8 % faster than 8,
+/// and 32 another 8-10 % (docs/performance.md).
+inline constexpr int kPacketSize = 32;
+/// Rays per group: per-ray bounds are compared eight at a time, and which children the rays of
+/// a group enter is one 8x8 bit matrix.
+inline constexpr int kGroup = 8;
+inline constexpr int kGroups = kPacketSize / kGroup;
+static_assert(kPacketSize % kGroup == 0 && kPacketSize <= 32, "rays are bits of an unsigned");
 
 /// Can rays a and b share a packet: the same origin, bit for bit, and the same sign of the
 /// direction on every axis (so the same near and far planes)?
@@ -75,7 +82,7 @@ class PacketWalk {
       // Lanes past `count` never enter anything.
       bound_[i] = i < count ? ray.t_max : -INFINITY;
     }
-    stack_[0] = {0, -INFINITY, (1u << count) - 1};
+    stack_[0] = {0, -INFINITY, count == 32 ? ~0u : (1u << count) - 1};
     top_ = 1;
   }
 
@@ -87,7 +94,10 @@ class PacketWalk {
     if (top_ == 0) return false;
     const Entry e = stack_[--top_];
     // A ray whose bound is below the nearest entry distance cannot enter.
-    const unsigned active = e.rays & ~(Float8::load(bound_) < Float8::set1(e.t)).mask();
+    unsigned below = 0;
+    for (int g = 0; g < kGroups; ++g)
+      below |= (Float8::load(bound_ + kGroup * g) < Float8::set1(e.t)).mask() << (kGroup * g);
+    const unsigned active = e.rays & ~below;
     if (active == 0) return true;
     if (wide_is_leaf(e.ref)) {
       for (unsigned m = active; m; m &= m - 1) {
@@ -103,7 +113,7 @@ class PacketWalk {
       plane[row] = decode_row(node, static_cast<std::uint32_t>(row * kWideArity), a) -
                    Float8::set1(origin_[a]);
     }
-    std::uint64_t entered = 0;  // byte i: the children ray i enters
+    std::uint64_t entered[kGroups] = {};  // byte i of entered[g]: the children ray 8 g + i enters
     Float8 nearest = Float8::set1(INFINITY);
     for (unsigned m = active; m; m &= m - 1) {
       const int i = __builtin_ctz(m);
@@ -114,11 +124,17 @@ class PacketWalk {
       }
       Float8 tn;
       const Float8 in = slab_entered(near, far, t_min_[i], bound_[i], tn);
-      entered |= std::uint64_t(in.mask() & node.valid) << (8 * i);
+      entered[i / kGroup] |= std::uint64_t(in.mask() & node.valid) << (8 * (i % kGroup));
       // Only the rays that enter a child count towards its nearest entry.
       nearest = min(nearest, Float8::select(in, tn, Float8::set1(INFINITY)));
     }
-    if (entered != 0) push_children(bvh, node, transpose_bits(entered), nearest, prefetch_leaf);
+    // by_child[g], byte s: the rays of group g that enter child s.
+    std::uint64_t by_child[kGroups], any = 0;
+    for (int g = 0; g < kGroups; ++g) {
+      by_child[g] = transpose_bits(entered[g]);
+      any |= by_child[g];
+    }
+    if (any != 0) push_children(bvh, node, by_child, nearest, prefetch_leaf);
     return true;
   }
 
@@ -129,17 +145,29 @@ class PacketWalk {
     unsigned rays;  // bit i: ray i entered
   };
 
-  /// Pushes the entered children (byte s of `by_child`: the rays entering child s) far to near,
-  /// so that the nearest pops first, and prefetches each.
+  /// The rays that enter child s, from the bytes s of by_child.
+  static unsigned rays_of(const std::uint64_t (&by_child)[kGroups], int s) {
+    unsigned rays = 0;
+    for (int g = 0; g < kGroups; ++g)
+      rays |= static_cast<unsigned>((by_child[g] >> (8 * s)) & 0xff) << (kGroup * g);
+    return rays;
+  }
+
+  /// Pushes the entered children far to near, so that the nearest pops first, and prefetches
+  /// each.
   template <typename PrefetchLeafFn>
-  void push_children(const WideBvh& bvh, const WideNode& node, std::uint64_t by_child,
-                     Float8 nearest, PrefetchLeafFn&& prefetch_leaf) {
+  void push_children(const WideBvh& bvh, const WideNode& node,
+                     const std::uint64_t (&by_child)[kGroups], Float8 nearest,
+                     PrefetchLeafFn&& prefetch_leaf) {
+    std::uint64_t any = 0;
+    for (int g = 0; g < kGroups; ++g)
+      any |= by_child[g];
     alignas(32) float tn[kWideArity];
     nearest.store(tn);
     std::uint64_t keys[kWideArity];
     int n = 0;
     for (int s = 0; s < kWideArity; ++s)
-      if ((by_child >> (8 * s)) & 0xff) keys[n++] = sort_key(tn[s], s);
+      if ((any >> (8 * s)) & 0xff) keys[n++] = sort_key(tn[s], s);
     for (int i = 1; i < n; ++i) {  // descending
       const std::uint64_t k = keys[i];
       int j = i;
@@ -150,7 +178,7 @@ class PacketWalk {
     for (int i = 0; i < n; ++i) {
       const int s = static_cast<int>(keys[i] & (kWideArity - 1));
       const std::uint32_t ref = node.child[s];
-      stack_[top_++] = {ref, tn[s], static_cast<unsigned>((by_child >> (8 * s)) & 0xff)};
+      stack_[top_++] = {ref, tn[s], rays_of(by_child, s)};
       if (wide_is_leaf(ref))
         prefetch_leaf(ref);
       else

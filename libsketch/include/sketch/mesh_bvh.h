@@ -69,7 +69,7 @@ class MeshBvh {
   /// instead of each ray waiting on its own chain of dependent loads.
   void closest_hits(std::span<const Ray> rays, std::span<std::optional<MeshHit>> out) const;
   /// closest_hit of each ray, in order (out.size() >= rays.size()), fastest on coherent rays
-  /// that leave one origin, such as a stroke's samples: runs of up to eight consecutive rays
+  /// that leave one origin, such as a stroke's samples: runs of up to 32 consecutive rays
   /// with the same origin and direction signs are traced as one packet, each node fetched and
   /// decoded once for the run. Any rays are allowed; only the speed depends on the coherence.
   void closest_hits_coherent(std::span<const Ray> rays,
