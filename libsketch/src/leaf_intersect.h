@@ -38,16 +38,16 @@ inline void set_leaf_triangle_id(float* block, std::uint32_t count, std::uint32_
   std::memcpy(block + 9 * count + i, &id, sizeof id);
 }
 
-/// Per-ray constants of the test.
+/// Per-ray constants of the test (scalars, broadcast where used: a packet keeps one per ray).
 struct LeafRay {
-  Float8 o[3];  // origin by permuted axis: o[0] along kx, o[1] ky, o[2] kz
-  Float8 sx, sy, sz;
+  float o[3];  // origin by permuted axis: o[0] along kx, o[1] ky, o[2] kz
+  float sx, sy, sz;
   int kx, ky, kz;
   explicit LeafRay(const WatertightRay& r)
-      : o{Float8::set1(r.origin[r.kx]), Float8::set1(r.origin[r.ky]), Float8::set1(r.origin[r.kz])},
-        sx(Float8::set1(r.sx)),
-        sy(Float8::set1(r.sy)),
-        sz(Float8::set1(r.sz)),
+      : o{r.origin[r.kx], r.origin[r.ky], r.origin[r.kz]},
+        sx(r.sx),
+        sy(r.sy),
+        sz(r.sz),
         kx(r.kx),
         ky(r.ky),
         kz(r.kz) {}
@@ -66,13 +66,15 @@ inline unsigned intersect_leaf(const LeafRay& r, const float* data, std::uint32_
                                std::uint32_t lane0, int lanes, float t_min, float t_max,
                                LeafHits& out) {
   auto row = [&](int j, int a) { return Float8::load(data + (3 * j + a) * stride + lane0); };
+  const Float8 ox = Float8::set1(r.o[0]), oy = Float8::set1(r.o[1]), oz = Float8::set1(r.o[2]);
+  const Float8 sx = Float8::set1(r.sx), sy = Float8::set1(r.sy), sz = Float8::set1(r.sz);
   Float8 px[3], py[3], pz[3];
   for (int j = 0; j < 3; ++j) {
-    const Float8 rx = row(j, r.kx) - r.o[0];
-    const Float8 ry = row(j, r.ky) - r.o[1];
-    pz[j] = row(j, r.kz) - r.o[2];
-    px[j] = rx - r.sx * pz[j];
-    py[j] = ry - r.sy * pz[j];
+    const Float8 rx = row(j, r.kx) - ox;
+    const Float8 ry = row(j, r.ky) - oy;
+    pz[j] = row(j, r.kz) - oz;
+    px[j] = rx - sx * pz[j];
+    py[j] = ry - sy * pz[j];
   }
   // a = vertex 0, b = vertex 1, c = vertex 2, as in the scalar test.
   Float8 u = px[2] * py[1] - py[2] * px[1];
@@ -110,9 +112,9 @@ inline unsigned intersect_leaf(const LeafRay& r, const float* data, std::uint32_
   unsigned mask = valid & ~((any_neg & any_pos) | (det == zero)).mask();
   if (!mask) return 0;
 
-  const Float8 az = r.sz * pz[0];
-  const Float8 bz = r.sz * pz[1];
-  const Float8 cz = r.sz * pz[2];
+  const Float8 az = sz * pz[0];
+  const Float8 bz = sz * pz[1];
+  const Float8 cz = sz * pz[2];
   const Float8 t_scaled = u * az + v * bz + w * cz;
   // Multiplying by -1 where det < 0 flips the sign bit exactly, as the scalar test's `sign`.
   const Float8 sign = det & Float8::set1(-0.0f);

@@ -203,9 +203,11 @@ class PacketWalk {
 /// kPacketSize consecutive same_packet rays. `start(lane, first, count)` is called before the
 /// packet rays[first, first + count) is traced in `lane`, `leaf(lane, j, ref, bound)` tests its
 /// ray j against a leaf, `finish(lane, first, count)` after it, and `prefetch_leaf(ref)` starts
-/// loading a leaf's data. Measured on a stroke's rays (docs/performance.md): two lanes are much
-/// faster than one, four faster still, more about the same.
-inline constexpr int kPacketLanes = 4;
+/// loading a leaf's data. Measured on the bench's strokes (docs/performance.md): with packets of
+/// eight, two lanes were much faster than one and four faster still; with packets of 32, eight
+/// lanes beat four on the 10M-triangle mesh (about 1.4-1.6 against 1.3-1.4 times Embree) and
+/// matched them on the dragon, and sixteen were no better.
+inline constexpr int kPacketLanes = 8;
 
 template <typename StartFn, typename LeafFn, typename PrefetchLeafFn, typename FinishFn>
 void traverse_wide_packets(const WideBvh& bvh, std::span<const Ray> rays, StartFn&& start,
