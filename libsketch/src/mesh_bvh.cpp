@@ -247,7 +247,8 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
           const Closest& b = testers[lane * kP + j].best;
           out[first + j] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
         }
-      });
+      },
+      [&](std::size_t i) { out[i] = closest_hit(rays[i]); });
 }
 
 bool MeshBvh::any_hit(const Ray& ray) const {

@@ -38,13 +38,22 @@ inline constexpr int kGroup = 8;
 inline constexpr int kGroups = kPacketSize / kGroup;
 static_assert(kPacketSize % kGroup == 0 && kPacketSize <= 32, "rays are bits of an unsigned");
 
-/// Can rays a and b share a packet: the same origin, bit for bit, and the same sign of the
-/// direction on every axis (so the same near and far planes)?
+/// Rays in one packet are at most this far in angle from its first ray: about 2 degrees. A
+/// stroke's samples 1.5 px apart on a 1600 px wide, 30 degree view span about 1.2 degrees over
+/// 32 samples and stay one packet; the pixels of a coarse grid, 25 px apart, do not, and are
+/// faster one at a time (docs/performance.md).
+inline constexpr float kPacketSpreadCos = 0.99939f;
+
+/// Can rays a (a packet's first ray) and b share a packet: the same origin, bit for bit, the same
+/// sign of the direction on every axis (so the same near and far planes), and directions within
+/// the packet's spread?
 inline bool same_packet(const Ray& a, const Ray& b) {
   if (std::memcmp(&a.origin, &b.origin, sizeof a.origin) != 0) return false;
   for (int k = 0; k < 3; ++k)
     if (std::signbit(a.direction[k]) != std::signbit(b.direction[k])) return false;
-  return true;
+  const float along = dot(a.direction, b.direction);
+  return along * along >= kPacketSpreadCos * kPacketSpreadCos * dot(a.direction, a.direction) *
+                              dot(b.direction, b.direction);
 }
 
 /// Transposes an 8x8 bit matrix held as eight bytes: bit j of byte i moves to bit i of byte j.
@@ -71,17 +80,18 @@ class PacketWalk {
       near_row_[a] = static_cast<int>(shared.near_row[a] / kWideArity);
       far_row_[a] = static_cast<int>(shared.far_row[a] / kWideArity);
     }
-    for (int i = 0; i < kPacketSize; ++i) {
-      const Ray& ray = rays[i < count ? i : 0];
-      const WideRay r(ray);
+    for (int i = 0; i < count; ++i) {
+      const WideRay r(rays[i]);
       for (int a = 0; a < 3; ++a) {
         inv_[a][i] = r.inv[a];
         inv_far_[a][i] = r.inv_far[a];
       }
-      t_min_[i] = ray.t_min;
-      // Lanes past `count` never enter anything.
-      bound_[i] = i < count ? ray.t_max : -INFINITY;
+      t_min_[i] = rays[i].t_min;
+      bound_[i] = rays[i].t_max;
     }
+    // Slots past `count` are in no entry's rays; their bounds are only compared, eight at a time.
+    for (int i = count; i < kPacketSize; ++i)
+      bound_[i] = -INFINITY;
     stack_[0] = {0, -INFINITY, count == 32 ? ~0u : (1u << count) - 1};
     top_ = 1;
   }
@@ -203,31 +213,40 @@ class PacketWalk {
 /// kPacketSize consecutive same_packet rays. `start(lane, first, count)` is called before the
 /// packet rays[first, first + count) is traced in `lane`, `leaf(lane, j, ref, bound)` tests its
 /// ray j against a leaf, `finish(lane, first, count)` after it, and `prefetch_leaf(ref)` starts
-/// loading a leaf's data. Measured on the bench's strokes (docs/performance.md): with packets of
-/// eight, two lanes were much faster than one and four faster still; with packets of 32, eight
-/// lanes beat four on the 10M-triangle mesh (about 1.4-1.6 against 1.3-1.4 times Embree) and
-/// matched them on the dragon, and sixteen were no better.
+/// loading a leaf's data. A ray that shares a packet with no neighbour goes to `single(i)`
+/// instead, which is faster for it than a packet of one. Measured on the bench's strokes
+/// (docs/performance.md): with packets of eight, two lanes were much faster than one and four
+/// faster still; with packets of 32, eight lanes beat four on the 10M-triangle mesh (about 1.4-1.6
+/// against 1.3-1.4 times Embree) and matched them on the dragon, and sixteen were no better.
 inline constexpr int kPacketLanes = 8;
 
-template <typename StartFn, typename LeafFn, typename PrefetchLeafFn, typename FinishFn>
+template <typename StartFn, typename LeafFn, typename PrefetchLeafFn, typename FinishFn,
+          typename SingleFn>
 void traverse_wide_packets(const WideBvh& bvh, std::span<const Ray> rays, StartFn&& start,
-                           LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf, FinishFn&& finish) {
+                           LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf, FinishFn&& finish,
+                           SingleFn&& single) {
   PacketWalk walks[kPacketLanes];
   std::size_t next[kPacketLanes], end[kPacketLanes], first[kPacketLanes];
   int count[kPacketLanes];
   // Starts lane k's next packet; false when the lane's run is done.
   auto begin_packet = [&](int k) {
-    if (next[k] == end[k]) return false;
-    const std::size_t i = next[k];
-    std::size_t e = i + 1;
-    while (e < end[k] && e - i < kPacketSize && same_packet(rays[i], rays[e]))
-      ++e;
-    first[k] = i;
-    count[k] = static_cast<int>(e - i);
-    next[k] = e;
-    start(k, i, count[k]);
-    walks[k].reset(rays.data() + i, count[k]);
-    return true;
+    while (next[k] != end[k]) {
+      const std::size_t i = next[k];
+      std::size_t e = i + 1;
+      while (e < end[k] && e - i < kPacketSize && same_packet(rays[i], rays[e]))
+        ++e;
+      next[k] = e;
+      if (e == i + 1) {
+        single(i);
+        continue;
+      }
+      first[k] = i;
+      count[k] = static_cast<int>(e - i);
+      start(k, i, count[k]);
+      walks[k].reset(rays.data() + i, count[k]);
+      return true;
+    }
+    return false;
   };
   unsigned active = 0;
   for (int k = 0; k < kPacketLanes; ++k) {

@@ -308,15 +308,16 @@ TEST(MeshBvh, PacketsEqualOneByOneWhateverTheRays) {
 }
 
 TEST(MeshBvh, PacketsOfAnyLengthEqualOneByOne) {
-  // Fewer rays than one packet, one more than the packets of all lanes, and so on.
+  // Fewer rays than one packet, one more than full packets in all lanes, and so on; the x
+  // component of the direction changes sign at ray 440, which cuts a packet there.
   const TriangleMesh sphere = uv_sphere(24, 48, 1.0f);
   const MeshBvh mb(sphere);
   std::vector<Ray> all;
   const Vec3f eye{0.2f, 0.1f, 2.0f};
-  for (int i = 0; i < 70; ++i)
-    all.push_back({eye, Vec3f{0.01f * static_cast<float>(i) - 0.3f, 0.2f, 0} - eye});
+  for (int i = 0; i < 600; ++i)
+    all.push_back({eye, Vec3f{0.0005f * static_cast<float>(i) - 0.02f, 0.2f, 0} - eye});
   expect_any_length_answered_in_place(mb, &MeshBvh::closest_hits_coherent, all,
-                                      {0, 1, 2, 7, 8, 9, 31, 32, 33, 70});
+                                      {0, 1, 2, 7, 8, 9, 31, 32, 33, 255, 256, 257, 600});
 }
 
 }  // namespace
