@@ -123,6 +123,17 @@ void BM_StrokeHint(benchmark::State& state) {
 }
 BENCHMARK(BM_StrokeHint)->Arg(0)->Arg(1);
 
+void BM_StrokePackets(benchmark::State& state) {
+  const Scene& s = scene(static_cast<int>(state.range(0)));
+  std::vector<std::optional<MeshHit>> hits(s.rays.size());
+  for (auto _ : state) {
+    s.bvh->closest_hits_coherent(s.rays, hits);
+    benchmark::DoNotOptimize(hits.data());
+  }
+  count_rays(state, s);
+}
+BENCHMARK(BM_StrokePackets)->Arg(0)->Arg(1);
+
 void BM_AnyHit(benchmark::State& state) {
   const Scene& s = scene(static_cast<int>(state.range(0)));
   for (auto _ : state)
