@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <exception>
+#include <optional>
+#include <vector>
 
 #include "sketch/camera_json.h"
 #include "sketch/drawn_stroke.h"
@@ -132,10 +134,14 @@ int vtkSketchStrokeProjection::RequestData(vtkInformation*, vtkInformationVector
     if (local.size() > 0) {
       sketch::Scene own;
       own.add_mesh(local.mesh);
+      const sketch::CameraRays camera(stroke.camera);
+      std::vector<sketch::RayD> rays;
       for (const sketch::PenSample& p : stroke.samples)
-        if (auto h =
-                own.intersect(stroke.camera.ray(p.x, p.y), sketch::SurfaceFilter::meshes_only()))
-          chosen.push_back(static_cast<std::uint32_t>(h->triangle));
+        rays.push_back(camera.ray(p.x, p.y));
+      std::vector<std::optional<sketch::SurfaceHit>> hits(rays.size());
+      own.intersect_all(rays, hits, sketch::SurfaceFilter::meshes_only());
+      for (const auto& h : hits)
+        if (h) chosen.push_back(static_cast<std::uint32_t>(h->triangle));
       std::sort(chosen.begin(), chosen.end());
       chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
     }
