@@ -174,6 +174,13 @@ MeshBvh::MeshBvh(const TriangleMesh& mesh, const Options& options)
   wide_ = build_wide(binary);
   leaves_ = leaf_data(mesh, wide_, binary.primitive_indices, options.build_threads);
   slots_ = binary.primitive_indices.size();
+  leaf_starts_.assign(slots_ / 64 + 1, 0);
+  for (const WideNode& node : wide_.nodes)
+    for (int slot = 0; slot < kWideArity; ++slot)
+      if ((node.valid >> slot & 1) && wide_is_leaf(node.child[slot])) {
+        const std::uint32_t first = wide_leaf_first(node.child[slot]);
+        leaf_starts_[first / 64] |= std::uint64_t(1) << (first % 64);
+      }
   if (options.keep_binary_tree) {
     bvh_ = std::move(binary);
     std::call_once(binary_once_, [] {});
@@ -185,19 +192,30 @@ const Bvh& MeshBvh::bvh() const {
   return bvh_;
 }
 
+bool MeshBvh::is_leaf(std::uint32_t ref) const {
+  if (!wide_is_leaf(ref)) return false;
+  const std::size_t first = wide_leaf_first(ref), end = first + wide_leaf_count(ref);
+  if (end > slots_) return false;
+  auto starts = [&](std::size_t k) { return (leaf_starts_[k / 64] >> (k % 64) & 1) != 0; };
+  // The leaves tile the slots in order: a leaf starts at `first` and the next one at `end`.
+  if (!starts(first) || (end < slots_ && !starts(end))) return false;
+  for (std::size_t k = first + 1; k < end; ++k)
+    if (starts(k)) return false;
+  return true;
+}
+
 std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray) const {
-  std::uint64_t hint = 0;
+  std::uint32_t hint = 0;
   return closest_hit(ray, hint);
 }
 
-std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray, std::uint64_t& hint) const {
+std::optional<MeshHit> MeshBvh::closest_hit(const Ray& ray, std::uint32_t& hint) const {
   LeafTester leaf(leaves_.data(), ray);
   float bound = ray.t_max;
   std::uint32_t skip = 0;
   // A hint is a leaf reference from an earlier call (anything else is ignored).
-  const auto h = static_cast<std::uint32_t>(hint);
-  if (hint == h && wide_is_leaf(h) &&
-      std::uint64_t(wide_leaf_first(h)) + wide_leaf_count(h) <= slots_) {
+  const std::uint32_t h = hint;
+  if (is_leaf(h)) {
     bound = leaf(h, bound);
     skip = h;
   }
@@ -275,7 +293,8 @@ BvhStats MeshBvh::stats() const {
 std::size_t MeshBvh::memory_bytes() const {
   return bvh_.nodes.capacity() * sizeof(BvhNode) +
          bvh_.primitive_indices.capacity() * sizeof(std::uint32_t) +
-         wide_.nodes.capacity() * sizeof(WideNode) + leaves_.capacity() * sizeof(float);
+         wide_.nodes.capacity() * sizeof(WideNode) + leaves_.capacity() * sizeof(float) +
+         leaf_starts_.capacity() * sizeof(std::uint64_t);
 }
 
 std::optional<MeshHit> closest_hit_brute_force(const TriangleMesh& mesh, const Ray& ray) {

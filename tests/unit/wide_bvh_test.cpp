@@ -256,6 +256,36 @@ void expect_any_length_answered_in_place(const MeshBvh& mb, Batch batch,
     EXPECT_FALSE(out[i].has_value()) << i;
 }
 
+TEST(MeshBvh, AnyHintGivesTheSameAnswer) {
+  // A hint is only a place to start: stale, foreign, out of range or not a leaf at all, it
+  // must never change the answer.
+  const TriangleMesh sphere = uv_sphere(32, 64, 1.0f);
+  const MeshBvh mb(sphere);
+  const TriangleMesh other = triangle_soup(4000, 9);
+  const MeshBvh foreign(other);
+  std::vector<std::uint32_t> hints = {
+      0, 1, 0xffffffffu, kWideLeaf, kWideLeaf | 0x07ffffffu, wide_leaf_ref(kWideMaxSlots - 1, 16)};
+  std::mt19937 rng(12);
+  for (int i = 0; i < 40; ++i)
+    hints.push_back(static_cast<std::uint32_t>(rng()));
+  for (const Ray& r : random_rays(200, 31)) {  // leaves of the other mesh's tree
+    std::uint32_t h = 0;
+    foreign.closest_hit(r, h);
+    if (h) hints.push_back(h);
+  }
+  const std::vector<Ray> rays = random_rays(300, 13);
+  for (int i = 0; i < static_cast<int>(rays.size()); ++i) {
+    const auto plain = mb.closest_hit(rays[i]);
+    for (const std::uint32_t hint : hints) {
+      std::uint32_t h = hint;
+      expect_same(mb.closest_hit(rays[i], h), plain, i);
+      // On return the hint names this hit's leaf, or is 0 after a miss.
+      EXPECT_EQ(h == 0, !plain.has_value()) << i;
+      if (h != 0) EXPECT_TRUE(wide_is_leaf(h)) << i;
+    }
+  }
+}
+
 TEST(MeshBvh, StreamOfAnyLengthEqualsOneByOne) {
   // Fewer rays than the stream has slots, one more than a multiple, and so on.
   const TriangleMesh sphere = uv_sphere(24, 48, 1.0f);

@@ -300,7 +300,7 @@ BruteForceFigures compare_brute_force(const MeshBvh& bvh, const RaySet& set, std
   // whole stroke, must give the same answers.
   std::vector<std::optional<MeshHit>> packets(set.rays.size());
   bvh.closest_hits_coherent(set.rays, packets);
-  std::uint64_t hint = 0;
+  std::uint32_t hint = 0;
   for (std::size_t i = 0; i < set.rays.size(); ++i) {
     const Ray& ray = set.rays[i];
     const auto a = bvh.closest_hit(ray);

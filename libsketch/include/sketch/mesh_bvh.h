@@ -62,7 +62,7 @@ class MeshBvh {
   /// The same answer as closest_hit(ray), found faster when `hint` names the leaf of a nearby
   /// earlier hit (see StrokeCaster): that leaf is tested first and a hit there bounds the
   /// search. On return `hint` is the leaf of this hit (0 after a miss).
-  std::optional<MeshHit> closest_hit(const Ray& ray, std::uint64_t& hint) const;
+  std::optional<MeshHit> closest_hit(const Ray& ray, std::uint32_t& hint) const;
   /// closest_hit of each ray, in order (out.size() >= rays.size()), faster than one call per
   /// ray: eight rays are traced at once with their traversal steps interleaved, and each step
   /// prefetches the node or leaf its ray visits next, so the cache misses of the eight overlap
@@ -95,6 +95,10 @@ class MeshBvh {
   /// Each leaf's vertices structure-of-arrays, then its triangle ids (see src/leaf_intersect.h).
   std::vector<float, HugePageAllocator<float>> leaves_;
   std::size_t slots_ = 0;  ///< primitive slots: triangles in the leaves
+  /// Bit k set: a leaf starts at slot k (the leaves tile the slots), to tell real leaf
+  /// references from anything else a caller passes as a hint.
+  std::vector<std::uint64_t> leaf_starts_;
+  bool is_leaf(std::uint32_t ref) const;
   mutable std::once_flag binary_once_;
   mutable Bvh bvh_;
 };

@@ -53,8 +53,7 @@ class StrokeProjector {
   /// The hit of each ray for the placement (before the view plane of "first hit depth").
   void cast(std::span<const RayD> rays, std::span<std::optional<SurfaceHit>> hits) const;
   /// The rest of add(), given the sample's ray and its hit.
-  std::size_t place(const PenSample& sample, const RayD& ray,
-                    const std::optional<SurfaceHit>& hit);
+  std::size_t place(const PenSample& sample, const RayD& ray, const std::optional<SurfaceHit>& hit);
   double depth_of(const Vec3d& p) const;
   void append(std::size_t index, const std::optional<SurfaceHit>& point, bool new_piece);
 

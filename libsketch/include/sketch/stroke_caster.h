@@ -32,7 +32,7 @@ class StrokeCaster {
 
  private:
   const MeshBvh* bvh_;
-  std::uint64_t hint_ = 0;
+  std::uint32_t hint_ = 0;
 };
 
 }  // namespace sketch
