@@ -11,15 +11,18 @@
 // cache misses of different rays of the packet overlap.
 //
 // Each ray keeps its own pruning bound. The packet visits nodes in its own order, so a ray's
-// bound at a node may be looser than in its single-ray traversal (it may test more leaves), never
-// tighter than its final hit allows: the leaf holding its closest hit is reached, and since the
-// closest hit is defined by (t, triangle id) alone, the answers are the single-ray answers.
+// bound at a node may differ from its bound there in its single-ray traversal (it may test other
+// leaves), but it is never below prune_bound of its final hit: the leaf holding its closest hit
+// is reached, and since the closest hit is defined by (t, triangle id) alone, the answers are
+// the single-ray answers.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <memory>
 #include <span>
 
 #include "float8.h"
@@ -214,10 +217,12 @@ class PacketWalk {
 /// packet rays[first, first + count) is traced in `lane`, `leaf(lane, j, ref, bound)` tests its
 /// ray j against a leaf, `finish(lane, first, count)` after it, and `prefetch_leaf(ref)` starts
 /// loading a leaf's data. A ray that shares a packet with no neighbour goes to `single(i)`
-/// instead, which is faster for it than a packet of one. Measured on the bench's strokes
-/// (docs/performance.md): with packets of eight, two lanes were much faster than one and four
-/// faster still; with packets of 32, eight lanes beat four on the 10M-triangle mesh (about 1.4-1.6
-/// against 1.3-1.4 times Embree) and matched them on the dragon, and sixteen were no better.
+/// instead, which is faster for it than a packet of one. Fewer than kPacketLanes * kPacketSize
+/// rays take fewer lanes, at least kPacketSize rays each where there are enough. Measured on the
+/// bench's strokes (docs/performance.md): with packets of eight, two lanes were much faster than
+/// one and four faster still; with packets of 32, eight lanes beat four on the 10M-triangle mesh
+/// (about 1.4-1.6 against 1.3-1.4 times Embree) and matched them on the dragon, and sixteen were no
+/// better.
 inline constexpr int kPacketLanes = 8;
 
 template <typename StartFn, typename LeafFn, typename PrefetchLeafFn, typename FinishFn,
@@ -225,9 +230,13 @@ template <typename StartFn, typename LeafFn, typename PrefetchLeafFn, typename F
 void traverse_wide_packets(const WideBvh& bvh, std::span<const Ray> rays, StartFn&& start,
                            LeafFn&& leaf, PrefetchLeafFn&& prefetch_leaf, FinishFn&& finish,
                            SingleFn&& single) {
-  PacketWalk walks[kPacketLanes];
+  // About 7 KB per walk: on the heap, so that callers on small thread stacks are safe.
+  const auto walks = std::make_unique_for_overwrite<PacketWalk[]>(kPacketLanes);
   std::size_t next[kPacketLanes], end[kPacketLanes], first[kPacketLanes];
   int count[kPacketLanes];
+  // Fewer lanes for few rays, so that each lane still fills its packets.
+  const int lanes = static_cast<int>(
+      std::clamp<std::size_t>(rays.size() / kPacketSize, std::size_t(1), kPacketLanes));
   // Starts lane k's next packet; false when the lane's run is done.
   auto begin_packet = [&](int k) {
     while (next[k] != end[k]) {
@@ -249,13 +258,13 @@ void traverse_wide_packets(const WideBvh& bvh, std::span<const Ray> rays, StartF
     return false;
   };
   unsigned active = 0;
-  for (int k = 0; k < kPacketLanes; ++k) {
-    next[k] = rays.size() * k / kPacketLanes;
-    end[k] = rays.size() * (k + 1) / kPacketLanes;
+  for (int k = 0; k < lanes; ++k) {
+    next[k] = rays.size() * k / lanes;
+    end[k] = rays.size() * (k + 1) / lanes;
     if (begin_packet(k)) active |= 1u << k;
   }
   if (bvh.nodes.empty()) {  // nothing to visit: every packet is over at once
-    for (int k = 0; k < kPacketLanes; ++k)
+    for (int k = 0; k < lanes; ++k)
       for (bool more = (active >> k & 1) != 0; more; more = begin_packet(k))
         finish(k, first[k], count[k]);
     return;

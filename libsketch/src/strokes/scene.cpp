@@ -131,22 +131,25 @@ void Scene::intersect_all(std::span<const RayD> rays, std::span<std::optional<Su
       }
       continue;
     }
-    // A mesh: one ray alone as such, several in packets (a stroke's rays share the eye).
+    auto take = [&](std::size_t k, const std::optional<MeshHit>& m) {
+      if (!m || !(m->t < best_t(k))) return;
+      SurfaceHit h = mesh_point(i, s, m->triangle, m->b1, m->b2);
+      h.t = m->t;
+      out[k] = h;
+    };
+    // A mesh: one ray alone as such (no buffers), several in packets (a stroke's rays share
+    // the eye).
+    if (n == 1) {
+      take(0, s.bvh->closest_hit(local_ray(s, rays[0], best_t(0))));
+      continue;
+    }
     local.resize(n);
     mesh_hits.resize(n);
     for (std::size_t k = 0; k < n; ++k)
       local[k] = local_ray(s, rays[k], best_t(k));
-    if (n == 1)
-      mesh_hits[0] = s.bvh->closest_hit(local[0]);
-    else
-      s.bvh->closest_hits_coherent(local, mesh_hits);
-    for (std::size_t k = 0; k < n; ++k) {
-      const auto& m = mesh_hits[k];
-      if (!m || !(m->t < best_t(k))) continue;
-      SurfaceHit h = mesh_point(i, s, m->triangle, m->b1, m->b2);
-      h.t = m->t;
-      out[k] = h;
-    }
+    s.bvh->closest_hits_coherent(local, mesh_hits);
+    for (std::size_t k = 0; k < n; ++k)
+      take(k, mesh_hits[k]);
   }
   for (std::size_t k = 0; k < n; ++k)
     if (out[k] && dot(out[k]->normal, rays[k].direction) > 0) out[k]->normal = -out[k]->normal;
