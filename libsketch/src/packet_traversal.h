@@ -77,18 +77,18 @@ class PacketWalk {
   /// Starts at the root for rays[0..count) (1 <= count <= kPacketSize, all same_packet as
   /// rays[0]).
   void reset(const Ray* rays, int count) {
-    const WideRay shared(rays[0]);
-    for (int a = 0; a < 3; ++a) {
-      origin_[a] = shared.origin[a];
-      near_row_[a] = static_cast<int>(shared.near_row[a] / kWideArity);
-      far_row_[a] = static_cast<int>(shared.far_row[a] / kWideArity);
-    }
     for (int i = 0; i < count; ++i) {
       const WideRay r(rays[i]);
       for (int a = 0; a < 3; ++a) {
         inv_[a][i] = r.inv[a];
         inv_far_[a][i] = r.inv_far[a];
       }
+      if (i == 0)  // the origin and the plane rows, shared by the packet
+        for (int a = 0; a < 3; ++a) {
+          origin_[a] = r.origin[a];
+          near_row_[a] = static_cast<int>(r.near_row[a] / kWideArity);
+          far_row_[a] = static_cast<int>(r.far_row[a] / kWideArity);
+        }
       t_min_[i] = rays[i].t_min;
       bound_[i] = rays[i].t_max;
     }
@@ -127,6 +127,7 @@ class PacketWalk {
                    Float8::set1(origin_[a]);
     }
     std::uint64_t entered[kGroups] = {};  // byte i of entered[g]: the children ray 8 g + i enters
+    unsigned children = 0;                // bit s: some ray enters child s
     Float8 nearest = Float8::set1(INFINITY);
     for (unsigned m = active; m; m &= m - 1) {
       const int i = __builtin_ctz(m);
@@ -137,17 +138,18 @@ class PacketWalk {
       }
       Float8 tn;
       const Float8 in = slab_entered(near, far, t_min_[i], bound_[i], tn);
-      entered[i / kGroup] |= std::uint64_t(in.mask() & node.valid) << (8 * (i % kGroup));
+      const unsigned mask = in.mask() & node.valid;
+      entered[i / kGroup] |= std::uint64_t(mask) << (8 * (i % kGroup));
+      children |= mask;
       // Only the rays that enter a child count towards its nearest entry.
       nearest = min(nearest, Float8::select(in, tn, Float8::set1(INFINITY)));
     }
+    if (children == 0) return true;
     // by_child[g], byte s: the rays of group g that enter child s.
-    std::uint64_t by_child[kGroups], any = 0;
-    for (int g = 0; g < kGroups; ++g) {
+    std::uint64_t by_child[kGroups];
+    for (int g = 0; g < kGroups; ++g)
       by_child[g] = transpose_bits(entered[g]);
-      any |= by_child[g];
-    }
-    if (any != 0) push_children(bvh, node, by_child, nearest, prefetch_leaf);
+    push_children(bvh, node, children, by_child, nearest, prefetch_leaf);
     return true;
   }
 
@@ -166,21 +168,20 @@ class PacketWalk {
     return rays;
   }
 
-  /// Pushes the entered children far to near, so that the nearest pops first, and prefetches
-  /// each.
+  /// Pushes the entered children (bit s of `children`) far to near, so that the nearest pops
+  /// first, and prefetches each.
   template <typename PrefetchLeafFn>
-  void push_children(const WideBvh& bvh, const WideNode& node,
+  void push_children(const WideBvh& bvh, const WideNode& node, unsigned children,
                      const std::uint64_t (&by_child)[kGroups], Float8 nearest,
                      PrefetchLeafFn&& prefetch_leaf) {
-    std::uint64_t any = 0;
-    for (int g = 0; g < kGroups; ++g)
-      any |= by_child[g];
     alignas(32) float tn[kWideArity];
     nearest.store(tn);
     std::uint64_t keys[kWideArity];
     int n = 0;
-    for (int s = 0; s < kWideArity; ++s)
-      if ((any >> (8 * s)) & 0xff) keys[n++] = sort_key(tn[s], s);
+    for (; children; children &= children - 1) {
+      const int s = __builtin_ctz(children);
+      keys[n++] = sort_key(tn[s], s);
+    }
     for (int i = 1; i < n; ++i) {  // descending
       const std::uint64_t k = keys[i];
       int j = i;

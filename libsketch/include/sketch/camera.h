@@ -43,6 +43,8 @@ class CameraRays {
  public:
   explicit CameraRays(const Camera& camera);
   RayD ray(double x, double y) const;
+  const Camera& camera() const { return camera_; }
+  const Camera::Frame& frame() const { return frame_; }
 
  private:
   Camera camera_;

@@ -58,10 +58,8 @@ class StrokeProjector {
   void append(std::size_t index, const std::optional<SurfaceHit>& point, bool new_piece);
 
   const Scene& scene_;
-  Camera camera_;
-  CameraRays rays_;
+  CameraRays rays_;  ///< the camera, its frame, and the ray through each sample
   StrokeSettings settings_;
-  Camera::Frame frame_;
   SurfaceFilter mesh_filter_, plane_filter_, any_filter_;
   std::vector<PenSample> samples_;
   ProjectedStroke result_;

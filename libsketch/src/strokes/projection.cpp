@@ -13,27 +13,28 @@ std::size_t ProjectedStroke::hit_count() const {
 
 StrokeProjector::StrokeProjector(const Scene& scene, const Camera& camera,
                                  const StrokeSettings& settings)
-    : scene_(scene), camera_(camera), rays_(camera), settings_(settings), frame_(camera.frame()) {
+    : scene_(scene), rays_(camera), settings_(settings) {
   mesh_filter_ = SurfaceFilter::meshes_only();
   plane_filter_ = SurfaceFilter::planes_only();
   mesh_filter_.only = plane_filter_.only = any_filter_.only = settings.surfaces;
 }
 
 double StrokeProjector::depth_of(const Vec3d& p) const {
-  return dot(p - camera_.position, frame_.w);
+  return dot(p - rays_.camera().position, rays_.frame().w);
 }
 
 std::optional<SurfaceHit> StrokeProjector::on_view_plane(const RayD& ray, double depth) const {
   // The plane {p : (p - position) . w = depth}, facing the camera.
-  const double denom = dot(ray.direction, frame_.w);
+  const Vec3d& w = rays_.frame().w;
+  const double denom = dot(ray.direction, w);
   if (!(denom > 0)) return std::nullopt;
-  const double t = (depth - dot(ray.origin - camera_.position, frame_.w)) / denom;
+  const double t = (depth - dot(ray.origin - rays_.camera().position, w)) / denom;
   if (!(t > 0) || !std::isfinite(t)) return std::nullopt;
   SurfaceHit h;
   h.surface = kViewPlane;
   h.t = t;
   h.point = ray.at(t);
-  h.normal = -frame_.w;
+  h.normal = -w;
   return h;
 }
 
@@ -121,7 +122,7 @@ std::size_t StrokeProjector::place(const PenSample& sample, const RayD& ray,
     on_plane.surface = kViewPlane;
     on_plane.triangle = -1;
     on_plane.b1 = on_plane.b2 = 0;
-    on_plane.normal = -frame_.w;
+    on_plane.normal = -rays_.frame().w;
     append(index, on_plane, false);
     return 0;
   }
@@ -133,7 +134,7 @@ std::size_t StrokeProjector::place(const PenSample& sample, const RayD& ray,
       const PenSample& prev = samples_[index - 1];
       const double moved = std::hypot(sample.x - prev.x, sample.y - prev.y);
       const double allowed = settings_.depth_jump_px *
-                             camera_.pixel_footprint(std::max(*last_hit_depth_, 0.0)) *
+                             rays_.camera().pixel_footprint(std::max(*last_hit_depth_, 0.0)) *
                              std::max(1.0, moved);
       jump = std::abs(depth - *last_hit_depth_) > allowed;
     }
