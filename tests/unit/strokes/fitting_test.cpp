@@ -129,13 +129,21 @@ TEST(CurveFitting, DegenerateInputs) {
     EXPECT_LE(distance_to_curve(segs, p.position), 1e-3);
 }
 
-TEST(FitStroke, WithinToleranceOfEveryRetainedSampleAndDeterministic) {
-  const Camera c = testing::looking_down(5);
+/// A 400-sample wavy stroke over a sphere of radius 2, seen from 5 above its centre.
+struct StrokeOverSphere {
   Scene scene;
-  scene.add_mesh(testing::sphere_mesh(48, 96, 2.0f));
-  Stroke s;
-  s.camera = c;
-  s.samples = testing::wavy_samples(c, 400, 50);
+  Stroke stroke;
+  StrokeOverSphere() {
+    scene.add_mesh(testing::sphere_mesh(48, 96, 2.0f));
+    stroke.camera = testing::looking_down(5);
+    stroke.samples = testing::wavy_samples(stroke.camera, 400, 50);
+  }
+};
+
+TEST(FitStroke, WithinToleranceOfEveryRetainedSampleAndDeterministic) {
+  const StrokeOverSphere f;
+  const Scene& scene = f.scene;
+  const Stroke& s = f.stroke;
   const ProjectedStroke projected = project_stroke(scene, s);
   ASSERT_EQ(projected.pieces.size(), 1u);
   const Curve3D curve = fit_stroke(s, projected);
@@ -164,13 +172,9 @@ TEST(FitStroke, WithinToleranceOfEveryRetainedSampleAndDeterministic) {
 }
 
 TEST(EvaluateCurve, GeometryForDrawingAndAttachmentForExports) {
-  const Camera c = testing::looking_down(5);
-  Scene scene;
-  scene.add_mesh(testing::sphere_mesh(48, 96, 2.0f));
-  Stroke s;
-  s.camera = c;
-  s.samples = testing::wavy_samples(c, 400, 50);
-  const ProjectedStroke projected = project_stroke(scene, s);
+  const StrokeOverSphere f;
+  const Stroke& s = f.stroke;
+  const ProjectedStroke projected = project_stroke(f.scene, s);
   const Curve3D curve = fit_stroke(s, projected);
   const auto full = evaluate_curve(curve, projected, 0.5, 6);
   const auto shape = evaluate_curve_geometry(curve, 0.5, 6);
