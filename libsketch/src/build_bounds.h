@@ -15,10 +15,6 @@ namespace sketch::detail {
 
 struct Bounds {
   BBox box, centroids;
-  void grow(const PrimRef& r) {
-    box.grow(r.box);
-    centroids.grow(r.center);
-  }
   void grow(const Bounds& o) {
     box.grow(o.box);
     centroids.grow(o.centroids);
@@ -30,9 +26,6 @@ struct Bounds {
 /// inside it.
 class BoundsAccumulator {
  public:
-  static_assert(offsetof(PrimRef, center) + 4 * sizeof(float) <= sizeof(PrimRef),
-                "the centre's four-float load stays inside the PrimRef");
-
   void add(const PrimRef& r) {
     lower_ = _mm_min_ps(lower_, _mm_loadu_ps(&r.box.lower.x));
     upper_ = _mm_max_ps(upper_, _mm_loadu_ps(&r.box.upper.x));
@@ -40,7 +33,7 @@ class BoundsAccumulator {
     center_lower_ = _mm_min_ps(center_lower_, c);
     center_upper_ = _mm_max_ps(center_upper_, c);
   }
-  /// Equal to Bounds::grow over the same references (min and max are exact).
+  /// The box and centroid bounds of the references added (min and max are exact).
   Bounds bounds() const {
     Bounds b;
     b.box = box(lower_, upper_);

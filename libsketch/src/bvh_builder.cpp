@@ -217,9 +217,7 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
       fill(part[c], lo, hi);
     });
     for (int c = 0; c < kScanChunks; ++c)
-      for (int a = 0; a < 3; ++a)
-        for (int k = 0; k < bins; ++k)
-          bin.bin[a][k].grow(part[c].bin[a][k]);
+      bin.merge(part[c], bins);
   }
 
   // The cheapest of the bins-1 candidate planes on each axis of the centroid bounds.

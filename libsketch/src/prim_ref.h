@@ -2,6 +2,7 @@
 // so MeshBvh can fill the references straight from the mesh without intermediate box arrays.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -20,6 +21,12 @@ struct PrimRef {
   Vec3f center;
   std::uint32_t index;
 };
+// The SIMD binning and bounds load four floats at a time from box.lower, box.upper and center,
+// ignoring the fourth lane: the box comes first, then the centre, and every load stays inside.
+static_assert(offsetof(PrimRef, box) == 0 && offsetof(PrimRef, center) == sizeof(BBox),
+              "PrimRef layout: box, then center");
+static_assert(offsetof(PrimRef, center) + 4 * sizeof(float) <= sizeof(PrimRef),
+              "the centre's four-float load stays inside the PrimRef");
 
 /// The references of one build: tens of megabytes written once, so on huge pages (a fresh 4 KiB
 /// page costs microseconds to fault in on a virtual machine).

@@ -14,11 +14,6 @@ namespace sketch::detail {
 
 inline constexpr int kMaxBins = 256;
 
-// fill() loads a reference's lower and upper corners four floats at a time: the fourth lane of
-// each load (upper.x, center.x) is ignored, and both stay inside the PrimRef.
-static_assert(offsetof(PrimRef, box) == 0 && offsetof(PrimRef, center) == sizeof(BBox),
-              "PrimRef layout: box, then center");
-
 /// The bin index of centre coordinate `c`: the scalar form, used by the partition; fill()
 /// computes exactly the same in SIMD.
 inline int bin_of(float c, float lower, float scale, int bins) {
@@ -65,6 +60,12 @@ struct AxisBins {
     for (auto& axis : bin)
       for (int k = 0; k < bins; ++k)
         axis[k].reset();
+  }
+  /// Adds another chunk's bins (the first `bins` on each axis).
+  void merge(const AxisBins& o, int bins) {
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < bins; ++k)
+        bin[a][k].grow(o.bin[a][k]);
   }
 
   /// The cheapest of the bins - 1 planes on `axis` (the first of equal ones).

@@ -2,14 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
 namespace sketch {
 namespace {
-
-using Grid = WideNode;  // WideNode::spacing_of and WideNode::decode: the traversal's arithmetic
 
 /// Quantizes the children's boxes on one axis: the grid starts at the lowest lower plane, its
 /// spacing is the smallest power of two whose 255 steps reach the highest upper plane, and each
@@ -24,18 +21,18 @@ void quantize_axis(WideNode& w, int axis, const BBox* boxes, int n) {
   const double extent = double(hi) - double(lo);
   int e = 1;  // the smallest normal spacing, for a flat extent
   if (extent > 0) e = std::clamp(int(std::ceil(std::log2(extent / 255.0))) + 127, 1, 254);
-  while (e < 254 && Grid::decode(lo, 255, Grid::spacing_of(e)) < hi)
+  while (e < 254 && WideNode::decode(lo, 255, WideNode::spacing_of(e)) < hi)
     ++e;
   w.exponent[axis] = static_cast<std::uint8_t>(e);
-  const float sp = Grid::spacing_of(e);
+  const float sp = WideNode::spacing_of(e);
   for (int s = 0; s < n; ++s) {
     const double lower_steps = (double(boxes[s].lower[axis]) - double(lo)) / double(sp);
     int ql = std::clamp(int(std::floor(lower_steps)), 0, 255);
-    while (ql > 0 && Grid::decode(lo, ql, sp) > boxes[s].lower[axis])
+    while (ql > 0 && WideNode::decode(lo, ql, sp) > boxes[s].lower[axis])
       --ql;
     const double upper_steps = (double(boxes[s].upper[axis]) - double(lo)) / double(sp);
     int qu = std::clamp(int(std::ceil(upper_steps)), 0, 255);
-    while (qu < 255 && Grid::decode(lo, qu, sp) < boxes[s].upper[axis])
+    while (qu < 255 && WideNode::decode(lo, qu, sp) < boxes[s].upper[axis])
       ++qu;
     w.q[axis][s] = static_cast<std::uint8_t>(ql);
     w.q[3 + axis][s] = static_cast<std::uint8_t>(qu);
