@@ -125,8 +125,7 @@ int run_bench(const std::vector<std::string>& argv) {
   const int threads = positive_int_option(args, "threads", 1);
   const int build_threads = positive_int_option(args, "build-threads", threads);
   const int reps = positive_int_option(args, "reps", 5);
-  const int edge_count =
-      args.value("edge-rays") ? positive_int_option(args, "edge-rays", 1) : 10000;
+  const int edge_count = positive_int_option(args, "edge-rays", 10000);
   const bool json = args.flag("json");
   if (args.value("rays") && (args.value("kind") || args.value("count")))
     throw UsageError("give either --rays or --kind/--count, not both");

@@ -1,5 +1,4 @@
 // sketch3d-cli fit DOC [--tolerance-px T] --out DOC2 [--reproject]
-#include <cmath>
 #include <cstdio>
 #include <memory>
 #include <optional>

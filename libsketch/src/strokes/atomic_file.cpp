@@ -10,10 +10,14 @@
 
 namespace sketch::detail {
 
+std::filesystem::path folder_of(const std::filesystem::path& path) {
+  const auto parent = path.parent_path();
+  return parent.empty() ? std::filesystem::path(".") : parent;
+}
+
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
   const std::string name = path.string();
-  const auto parent = path.parent_path();
-  const std::filesystem::path folder = parent.empty() ? std::filesystem::path(".") : parent;
+  const std::filesystem::path folder = folder_of(path);
   std::string temp_name(".");
   temp_name.append(path.filename().string()).append(".XXXXXX");
   std::string temp = (folder / temp_name).string();

@@ -12,4 +12,7 @@ namespace sketch::detail {
 /// "<path>: <what failed>: <reason>".
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
+/// The folder `path` is in ("." for a bare file name).
+std::filesystem::path folder_of(const std::filesystem::path& path);
+
 }  // namespace sketch::detail

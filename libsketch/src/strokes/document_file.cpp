@@ -7,14 +7,8 @@
 #include "sketch/document.h"
 
 namespace sketch {
-namespace {
 
-std::filesystem::path folder_of(const std::filesystem::path& path) {
-  const auto parent = path.parent_path();
-  return parent.empty() ? std::filesystem::path(".") : parent;
-}
-
-}  // namespace
+using detail::folder_of;
 
 Document load_document(const std::filesystem::path& path) {
   const std::string name = path.string();
