@@ -49,11 +49,9 @@ struct CurvePoint {
 /// pressure, width and arc length; surface and triangle keep their defaults. For drawing.
 std::vector<std::vector<CurvePoint>> evaluate_curve_geometry(const Curve3D& curve, double width,
                                                              int per_segment = 8);
-/// Sets each point's surface and triangle to those of the nearest placed sample of its piece
-/// (a search over the piece's samples per point: for exports, not for every frame).
-void attach_to_samples(std::vector<std::vector<CurvePoint>>& pieces,
-                       const ProjectedStroke& projected);
-/// evaluate_curve_geometry, then attach_to_samples.
+/// evaluate_curve_geometry, with each point's surface and triangle set to those of the nearest
+/// placed sample of its piece (a search over the piece's samples per point: for exports, not
+/// for every frame).
 std::vector<std::vector<CurvePoint>> evaluate_curve(const Curve3D& curve,
                                                     const ProjectedStroke& projected, double width,
                                                     int per_segment = 8);

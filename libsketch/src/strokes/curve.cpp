@@ -86,6 +86,9 @@ std::vector<std::vector<CurvePoint>> evaluate_curve_geometry(const Curve3D& curv
   return pieces;
 }
 
+namespace {
+
+/// Sets each point's surface and triangle to those of the nearest placed sample of its piece.
 void attach_to_samples(std::vector<std::vector<CurvePoint>>& pieces,
                        const ProjectedStroke& projected) {
   for (std::size_t k = 0; k < pieces.size() && k < projected.pieces.size(); ++k) {
@@ -105,6 +108,8 @@ void attach_to_samples(std::vector<std::vector<CurvePoint>>& pieces,
     }
   }
 }
+
+}  // namespace
 
 std::vector<std::vector<CurvePoint>> evaluate_curve(const Curve3D& curve,
                                                     const ProjectedStroke& projected, double width,
