@@ -61,6 +61,17 @@ void for_chunks(std::uint32_t begin, std::uint32_t end, bool parallel, Body&& bo
       run(c);
 }
 
+/// A split decision: refs[begin, mid) and [mid, end) become the children (mid at begin or end:
+/// a leaf), with their bounds when the decision computed them on the way.
+struct Split {
+  Split(std::uint32_t m) : mid(m) {}  // NOLINT(google-explicit-constructor): a bare mid
+  Split(std::uint32_t m, const Bounds& left, const Bounds& right)
+      : mid(m), sides_known(true), sides{left, right} {}
+  std::uint32_t mid;
+  bool sides_known = false;
+  Bounds sides[2];
+};
+
 class Builder {
  public:
   using Nodes = decltype(Bvh::nodes);
@@ -81,11 +92,10 @@ class Builder {
   void build(Nodes& out, std::uint32_t root, std::uint32_t begin, std::uint32_t end,
              std::size_t depth, const Bounds& b) {
     out[root].box = b.box;
-    Bounds sides[2];
-    bool sides_known = false;
-    const std::uint32_t mid =
-        decide_(refs_.data(), begin, end, b, depth, parallel_ && end - begin >= kParallelScan,
-                sides, sides_known);
+    Split split =
+        decide_(refs_.data(), begin, end, b, depth, parallel_ && end - begin >= kParallelScan);
+    const std::uint32_t mid = split.mid;
+    Bounds* sides = split.sides;
     if (mid <= begin || mid >= end) {
       out[root].first = begin;
       out[root].count = end - begin;
@@ -96,7 +106,7 @@ class Builder {
     out[root].count = 0;
     out.emplace_back();
     out.emplace_back();
-    if (!sides_known) {
+    if (!split.sides_known) {
       sides[0] = bounds(begin, mid);
       sides[1] = bounds(mid, end);
     }
@@ -143,10 +153,8 @@ class Builder {
 
   PrimRefs& refs_;
   bool parallel_;
-  // (refs, begin, end, bounds, depth, parallel, sides, sides_known) -> the split; the left and
-  // right bounds go to sides[0] and sides[1] when the decision computed them (sides_known).
-  std::function<std::uint32_t(PrimRef*, std::uint32_t, std::uint32_t, const Bounds&, std::size_t,
-                              bool, Bounds*, bool&)>
+  // (refs, begin, end, bounds, depth, parallel) -> the split.
+  std::function<Split(PrimRef*, std::uint32_t, std::uint32_t, const Bounds&, std::size_t, bool)>
       decide_;
 };
 
@@ -187,14 +195,14 @@ std::uint32_t median_split(PrimRef* refs, std::uint32_t begin, std::uint32_t end
 }
 
 /// The binned SAH decision for one node (Wald 2007): all three axes binned in one pass.
-std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_leaf, PrimRef* refs,
-                        std::uint32_t begin, std::uint32_t end, const Bounds& b, std::size_t depth,
-                        bool parallel, Bounds* sides, bool& sides_known) {
+Split sah_split(const SahConfig& config, int bins, std::uint32_t max_leaf, PrimRef* refs,
+                std::uint32_t begin, std::uint32_t end, const Bounds& b, std::size_t depth,
+                bool parallel) {
   const std::uint32_t n = end - begin;
-  if (n <= 1) return end;
+  if (n <= 1) return {end};
   const BBox& cb = b.centroids;
   if (depth >= kMedianFallbackDepth)
-    return n <= max_leaf ? end : median_split(refs, begin, end, cb);
+    return {n <= max_leaf ? end : median_split(refs, begin, end, cb)};
 
   float scale[3];
   for (int a = 0; a < 3; ++a) {
@@ -232,12 +240,12 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
       best_plane = c.plane;
     }
   }
-  if (best_axis < 0) return n <= max_leaf ? end : begin + n / 2;  // all centroids coincide
+  if (best_axis < 0) return {n <= max_leaf ? end : begin + n / 2};  // all centroids coincide
   // Compare the split with a leaf, both in units of the node's area.
   const float split_cost =
       config.traversal_cost + config.intersection_cost * best_cost / b.box.half_area();
   const float leaf_cost = config.intersection_cost * static_cast<float>(n);
-  if (n <= max_leaf && leaf_cost <= split_cost) return end;
+  if (n <= max_leaf && leaf_cost <= split_cost) return {end};
 
   const float lower = cb.lower[best_axis], s = scale[best_axis];
   BoundsAccumulator left, right;
@@ -245,11 +253,8 @@ std::uint32_t sah_split(const SahConfig& config, int bins, std::uint32_t max_lea
       refs, begin, end,
       [&](const PrimRef& r) { return bin_of(r.center[best_axis], lower, s, bins) <= best_plane; },
       left, right);
-  if (m == begin || m == end) return median_split(refs, begin, end, cb);
-  sides[0] = left.bounds();
-  sides[1] = right.bounds();
-  sides_known = true;
-  return m;
+  if (m == begin || m == end) return {median_split(refs, begin, end, cb)};
+  return {m, left.bounds(), right.bounds()};
 }
 
 }  // namespace
@@ -258,9 +263,9 @@ Bvh build_median_refs(PrimRefs refs, const MedianConfig& config) {
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
   return build_tree(std::move(refs), 1,
                     [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
-                        std::size_t, bool, Bounds*, bool&) -> std::uint32_t {
-                      if (end - begin <= max_leaf) return end;
-                      return median_split(refs, begin, end, b.centroids);
+                        std::size_t, bool) -> Split {
+                      if (end - begin <= max_leaf) return {end};
+                      return {median_split(refs, begin, end, b.centroids)};
                     });
 }
 
@@ -269,9 +274,9 @@ Bvh build_sah_refs(PrimRefs refs, const SahConfig& config) {
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
   return build_tree(std::move(refs), config.threads,
                     [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
-                        std::size_t depth, bool parallel, Bounds* sides, bool& sides_known) {
-                      return sah_split(config, bins, max_leaf, refs, begin, end, b, depth, parallel,
-                                       sides, sides_known);
+                        std::size_t depth, bool parallel) {
+                      return sah_split(config, bins, max_leaf, refs, begin, end, b, depth,
+                                       parallel);
                     });
 }
 
