@@ -1,6 +1,8 @@
 #include "cli/arguments.h"
 
 #include <cmath>
+#include <optional>
+#include <string>
 
 namespace sketch::cli {
 
@@ -42,26 +44,30 @@ std::vector<std::string> Arguments::values(const std::string& name) const {
   return it == values_.end() ? std::vector<std::string>{} : it->second;
 }
 
-double parse_number(const std::string& text, const std::string& what) {
+namespace {
+
+/// The whole of `text` as a finite number, or nothing.
+std::optional<double> finite_number(const std::string& text) {
   std::size_t used = 0;
   double v = 0;
   try {
     v = std::stod(text, &used);
   } catch (const std::exception&) {
-    used = 0;
+    return std::nullopt;
   }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw UsageError(what + " '" + text + "' is not a number");
+  if (used == 0 || used != text.size() || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 
+}  // namespace
+
+double parse_number(const std::string& text, const std::string& what) {
+  if (const auto v = finite_number(text)) return *v;
+  throw UsageError(what + " '" + text + "' is not a number");
+}
+
 double parse_positive(const std::string& name, const std::string& text) {
-  try {
-    std::size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size() && v > 0 && std::isfinite(v)) return v;
-  } catch (const std::exception&) {
-  }
+  if (const auto v = finite_number(text); v && *v > 0) return *v;
   throw UsageError("--" + name + " must be a positive number, not '" + text + "'");
 }
 
