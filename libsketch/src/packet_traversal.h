@@ -35,8 +35,7 @@ namespace sketch::detail {
 /// Rays per packet. On the bench's strokes over the dragon, 16 measured about 8 % faster than 8,
 /// and 32 another 8-10 % (docs/performance.md).
 inline constexpr int kPacketSize = 32;
-/// Rays per group: per-ray bounds are compared eight at a time, and which children the rays of
-/// a group enter is one 8x8 bit matrix.
+/// Rays per group: per-ray bounds are compared eight at a time.
 inline constexpr int kGroup = 8;
 inline constexpr int kGroups = kPacketSize / kGroup;
 static_assert(kPacketSize % kGroup == 0 && kPacketSize <= 32, "rays are bits of an unsigned");
@@ -57,17 +56,6 @@ inline bool same_packet(const Ray& a, const Ray& b) {
   const float along = dot(a.direction, b.direction);
   return along * along >= kPacketSpreadCos * kPacketSpreadCos * dot(a.direction, a.direction) *
                               dot(b.direction, b.direction);
-}
-
-/// Transposes an 8x8 bit matrix held as eight bytes: bit j of byte i moves to bit i of byte j.
-inline std::uint64_t transpose_bits(std::uint64_t x) {
-  std::uint64_t t = (x ^ (x >> 7)) & 0x00AA00AA00AA00AAull;
-  x ^= t ^ (t << 7);
-  t = (x ^ (x >> 14)) & 0x0000CCCC0000CCCCull;
-  x ^= t ^ (t << 14);
-  t = (x ^ (x >> 28)) & 0x00000000F0F0F0F0ull;
-  x ^= t ^ (t << 28);
-  return x;
 }
 
 /// One packet's closest-hit traversal as a state that advances one node or leaf per step(), so
@@ -126,8 +114,12 @@ class PacketWalk {
       plane[row] = decode_row(node, static_cast<std::uint32_t>(row * kWideArity), a) -
                    Float8::set1(origin_[a]);
     }
-    std::uint64_t entered[kGroups] = {};  // byte i of entered[g]: the children ray 8 g + i enters
-    unsigned children = 0;                // bit s: some ray enters child s
+    // Lane s of `rays_in` collects the rays that enter child s, ray i as bit i: each ray ORs its
+    // bit into the lanes of the children it enters, which takes two vector operations per ray
+    // (an 8x8 bit transpose per group of eight rays did the same 6-8 % slower; see
+    // docs/performance.md).
+    Float8 rays_in = Float8::set1_bits(0);
+    unsigned children = 0;  // bit s: some ray enters child s
     Float8 nearest = Float8::set1(INFINITY);
     for (unsigned m = active; m; m &= m - 1) {
       const int i = __builtin_ctz(m);
@@ -138,18 +130,14 @@ class PacketWalk {
       }
       Float8 tn;
       const Float8 in = slab_entered(near, far, t_min_[i], bound_[i], tn);
-      const unsigned mask = in.mask() & node.valid;
-      entered[i / kGroup] |= std::uint64_t(mask) << (8 * (i % kGroup));
-      children |= mask;
+      rays_in = rays_in | (in & Float8::set1_bits(1u << i));
+      children |= in.mask();
       // Only the rays that enter a child count towards its nearest entry.
       nearest = min(nearest, Float8::select(in, tn, Float8::set1(INFINITY)));
     }
+    children &= node.valid;
     if (children == 0) return true;
-    // by_child[g], byte s: the rays of group g that enter child s.
-    std::uint64_t by_child[kGroups];
-    for (int g = 0; g < kGroups; ++g)
-      by_child[g] = transpose_bits(entered[g]);
-    push_children(bvh, node, children, by_child, nearest, prefetch_leaf);
+    push_children(bvh, node, children, rays_in, nearest, prefetch_leaf);
     return true;
   }
 
@@ -160,22 +148,15 @@ class PacketWalk {
     unsigned rays;  // bit i: ray i entered
   };
 
-  /// The rays that enter child s, from the bytes s of by_child.
-  static unsigned rays_of(const std::uint64_t (&by_child)[kGroups], int s) {
-    unsigned rays = 0;
-    for (int g = 0; g < kGroups; ++g)
-      rays |= static_cast<unsigned>((by_child[g] >> (8 * s)) & 0xff) << (kGroup * g);
-    return rays;
-  }
-
   /// Pushes the entered children (bit s of `children`) far to near, so that the nearest pops
   /// first, and prefetches each.
   template <typename PrefetchLeafFn>
-  void push_children(const WideBvh& bvh, const WideNode& node, unsigned children,
-                     const std::uint64_t (&by_child)[kGroups], Float8 nearest,
-                     PrefetchLeafFn&& prefetch_leaf) {
+  void push_children(const WideBvh& bvh, const WideNode& node, unsigned children, Float8 rays_in,
+                     Float8 nearest, PrefetchLeafFn&& prefetch_leaf) {
     alignas(32) float tn[kWideArity];
     nearest.store(tn);
+    alignas(32) float rays_bits[kWideArity];
+    rays_in.store(rays_bits);
     std::uint64_t keys[kWideArity];
     int n = 0;
     for (; children; children &= children - 1) {
@@ -192,7 +173,9 @@ class PacketWalk {
     for (int i = 0; i < n; ++i) {
       const int s = static_cast<int>(keys[i] & (kWideArity - 1));
       const std::uint32_t ref = node.child[s];
-      stack_[top_++] = {ref, tn[s], rays_of(by_child, s)};
+      unsigned rays;
+      std::memcpy(&rays, &rays_bits[s], sizeof rays);
+      stack_[top_++] = {ref, tn[s], rays};
       if (wide_is_leaf(ref))
         prefetch_leaf(ref);
       else
