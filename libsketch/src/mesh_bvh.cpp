@@ -250,6 +250,7 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
   // LeafTester has no default constructor: the lanes' testers live in raw storage.
   alignas(LeafTester) unsigned char storage[detail::kPacketLanes * kP * sizeof(LeafTester)];
   auto* testers = reinterpret_cast<LeafTester*>(storage);
+  std::vector<std::size_t> lone;  // rays that share a packet with no neighbour
   detail::traverse_wide_packets(
       wide_, rays,
       [&](int lane, std::size_t first, int count) {
@@ -266,7 +267,16 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
           out[first + j] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
         }
       },
-      [&](std::size_t i) { out[i] = closest_hit(rays[i]); });
+      [&](std::size_t i) { lone.push_back(i); });
+  if (lone.empty()) return;
+  // Rays with no packet neighbour (a coarse grid, random rays) go through the stream together.
+  std::vector<Ray> lone_rays(lone.size());
+  for (std::size_t k = 0; k < lone.size(); ++k)
+    lone_rays[k] = rays[lone[k]];
+  std::vector<std::optional<MeshHit>> lone_hits(lone.size());
+  closest_hits(lone_rays, lone_hits);
+  for (std::size_t k = 0; k < lone.size(); ++k)
+    out[lone[k]] = lone_hits[k];
 }
 
 bool MeshBvh::any_hit(const Ray& ray) const {

@@ -72,8 +72,9 @@ class MeshBvh {
   /// that leave one origin, such as a stroke's samples: runs of up to 32 consecutive rays with
   /// the same origin and direction signs, within 2 degrees of each other, are traced as one
   /// packet, each node fetched and decoded once for the run, and up to eight packets are traced
-  /// at once (a batch of fewer than 256 rays uses fewer). A ray with no such neighbour is traced
-  /// alone. Any rays are allowed; only the speed depends on the coherence.
+  /// at once (a batch of fewer than 256 rays uses fewer). The rays with no such neighbour are
+  /// traced together as closest_hits does. Any rays are allowed; only the speed depends on the
+  /// coherence.
   void closest_hits_coherent(std::span<const Ray> rays,
                              std::span<std::optional<MeshHit>> out) const;
   /// True if anything is hit with t in (ray.t_min, ray.t_max).
