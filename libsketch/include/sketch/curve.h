@@ -30,9 +30,21 @@ struct Curve3D {
 /// the median depth of the placed points (1 if nothing was placed).
 double stroke_pixel_size(const ProjectedStroke& projected, const Camera& camera);
 
-/// Resamples each piece by arc length, smooths it (ends and corners kept) and fits it, with
-/// the tolerance and spacing of `stroke.settings` turned into world units at the stroke's
-/// depth. Deterministic: the same input gives the same curve, bit for bit.
+/// How one continuous piece of placed points becomes Bézier segments (world units).
+struct PieceFit {
+  double spacing = 0;            ///< resampling step along the arc length
+  double tolerance = 0;          ///< largest distance of the fitted curve from the smoothed points
+  double corner_angle_deg = 70;  ///< turns sharper than this are corners, kept sharp
+  int smoothing_passes = 2;      ///< passes of smoothing, ends and corners kept
+};
+
+/// Resamples `raw` by arc length, finds its corners, smooths it and fits it with cubic Bézier
+/// segments; empty when `raw` is too short to fit. Deterministic, bit for bit.
+std::vector<FittedSegment> fit_piece(const std::vector<PolylinePoint>& raw, const PieceFit& fit);
+
+/// fit_piece on each piece, with the tolerance and spacing of `stroke.settings` turned into
+/// world units at the stroke's depth. Deterministic: the same input gives the same curve, bit
+/// for bit.
 Curve3D fit_stroke(const Stroke& stroke, const ProjectedStroke& projected);
 
 /// One evaluated point of a curve, for exports and rendering.

@@ -29,12 +29,22 @@ double stroke_pixel_size(const ProjectedStroke& projected, const Camera& camera)
   return size > 0 && std::isfinite(size) ? size : 1.0;
 }
 
+std::vector<FittedSegment> fit_piece(const std::vector<PolylinePoint>& raw, const PieceFit& fit) {
+  std::vector<PolylinePoint> points = resample_by_arc_length(raw, fit.spacing);
+  FitOptions options;
+  options.tolerance = fit.tolerance;
+  options.corners = find_corners(points, fit.corner_angle_deg);
+  points = smooth_polyline(std::move(points), fit.smoothing_passes, options.corners);
+  return fit_cubic_beziers(points, options);
+}
+
 Curve3D fit_stroke(const Stroke& stroke, const ProjectedStroke& projected) {
   const StrokeSettings& s = stroke.settings;
   Curve3D curve;
   curve.pixel = stroke_pixel_size(projected, stroke.camera);
   curve.tolerance = std::max(s.tolerance_px, 1e-6) * curve.pixel;
   curve.spacing = std::max(s.spacing_px, 1e-3) * curve.pixel;
+  const PieceFit fit{curve.spacing, curve.tolerance, s.corner_angle_deg, s.smoothing_passes};
   for (const StrokePiece& piece : projected.pieces) {
     std::vector<PolylinePoint> raw;
     raw.reserve(piece.size());
@@ -43,12 +53,7 @@ Curve3D fit_stroke(const Stroke& stroke, const ProjectedStroke& projected) {
       const double pressure = i < stroke.samples.size() ? stroke.samples[i].pressure : 1.0;
       raw.push_back({projected.points[i]->point, pressure});
     }
-    std::vector<PolylinePoint> points = resample_by_arc_length(raw, curve.spacing);
-    FitOptions options;
-    options.tolerance = curve.tolerance;
-    options.corners = find_corners(points, s.corner_angle_deg);
-    points = smooth_polyline(std::move(points), s.smoothing_passes, options.corners);
-    const std::vector<FittedSegment> fitted = fit_cubic_beziers(points, options);
+    const std::vector<FittedSegment> fitted = fit_piece(raw, fit);
     if (fitted.empty()) continue;
     curve.segments.insert(curve.segments.end(), fitted.begin(), fitted.end());
     curve.piece_segments.push_back(fitted.size());

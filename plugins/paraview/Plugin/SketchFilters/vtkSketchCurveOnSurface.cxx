@@ -16,7 +16,6 @@
 #include "sketch/curve.h"
 #include "sketch/curve_fitting.h"
 #include "sketch/scene.h"
-#include "sketch/smoothing.h"
 #include "sketch_closest_point.h"
 #include "sketch_parallel.h"
 #include "sketch_vtk_adapter.h"
@@ -172,6 +171,7 @@ int vtkSketchCurveOnSurface::RequestData(vtkInformation*, vtkInformationVector**
     tolerance = d > 0 ? d / 1000 : 1e-3;
   }
   const double spacing = this->Spacing > 0 ? this->Spacing : 4 * tolerance;
+  const sketch::PieceFit fit{spacing, tolerance, this->CornerAngle, this->SmoothingPasses};
   std::vector<sketch::PenSample> pressures(points.size());  // pressure 1 everywhere
   sketchpv::CurveBuilder builder;
   std::size_t first = 0;
@@ -191,14 +191,7 @@ int vtkSketchCurveOnSurface::RequestData(vtkInformation*, vtkInformationVector**
       std::vector<sketch::PolylinePoint> raw;
       while (j < end && projected.points[j])
         raw.push_back({projected.points[j++]->point, 1.0});
-      std::vector<sketch::PolylinePoint> fitted_points =
-          sketch::resample_by_arc_length(raw, spacing);
-      sketch::FitOptions options;
-      options.tolerance = tolerance;
-      options.corners = sketch::find_corners(fitted_points, this->CornerAngle);
-      fitted_points =
-          sketch::smooth_polyline(std::move(fitted_points), this->SmoothingPasses, options.corners);
-      const auto segments = sketch::fit_cubic_beziers(fitted_points, options);
+      const auto segments = sketch::fit_piece(raw, fit);
       if (!segments.empty()) {
         curve.segments.insert(curve.segments.end(), segments.begin(), segments.end());
         curve.piece_segments.push_back(segments.size());
