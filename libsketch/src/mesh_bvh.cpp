@@ -269,7 +269,13 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
       },
       [&](std::size_t i) { lone.push_back(i); });
   if (lone.empty()) return;
-  // Rays with no packet neighbour (a coarse grid, random rays) go through the stream together.
+  // Rays with no packet neighbour (a coarse grid, random rays): one at a time while the tree
+  // stays in cache, else together through the stream, which overlaps their cache misses.
+  if (query_bytes() < kStreamWorthBytes) {
+    for (const std::size_t i : lone)
+      out[i] = closest_hit(rays[i]);
+    return;
+  }
   std::vector<Ray> lone_rays(lone.size());
   for (std::size_t k = 0; k < lone.size(); ++k)
     lone_rays[k] = rays[lone[k]];
@@ -298,6 +304,10 @@ BvhStats MeshBvh::stats() const {
   if (options_.builder == BvhBuilder::sah)
     return bvh().stats(options_.sah.traversal_cost, options_.sah.intersection_cost);
   return bvh().stats();
+}
+
+std::size_t MeshBvh::query_bytes() const {
+  return wide_.nodes.size() * sizeof(WideNode) + leaves_.size() * sizeof(float);
 }
 
 std::size_t MeshBvh::memory_bytes() const {

@@ -337,6 +337,33 @@ TEST(MeshBvh, PacketsEqualOneByOneWhateverTheRays) {
   }
 }
 
+TEST(MeshBvh, PacketsAndLoneRaysOnATreeTooBigToStayInCacheEqualOneByOne) {
+  // On a tree this large, rays with no packet neighbour go through the stream instead of one at
+  // a time: runs of stroke rays from one eye with random rays between them.
+  const TriangleMesh soup = triangle_soup(200000, 9);
+  const MeshBvh mb(soup);
+  ASSERT_GE(mb.query_bytes(), MeshBvh::kStreamWorthBytes);
+  std::vector<Ray> rays;
+  const std::vector<Ray> others = random_rays(600, 12);
+  const Vec3f eye{0.2f, -0.1f, 3.0f};
+  for (int i = 0; i < 3000; ++i) {
+    const float s = static_cast<float>(i) * 0.002f;
+    rays.push_back(
+        {eye, Vec3f{0.5f + 0.4f * std::sin(3 * s), 0.5f + 0.4f * std::cos(2 * s), 0.5f} - eye});
+    if (i % 5 == 0) rays.push_back(others[i / 5]);
+  }
+  std::vector<std::optional<MeshHit>> out(rays.size());
+  mb.closest_hits_coherent(rays, out);
+  int hits = 0;
+  for (int i = 0; i < static_cast<int>(rays.size()); ++i) {
+    const auto one = mb.closest_hit(rays[i]);
+    expect_same(out[i], one, i);
+    hits += one.has_value();
+    if (i % 50 == 0) expect_same(one, closest_hit_brute_force(soup, rays[i]), i);
+  }
+  EXPECT_GT(hits, 3000);  // the stroke rays meet the soup
+}
+
 TEST(MeshBvh, PacketsOfAnyLengthEqualOneByOne) {
   // Fewer rays than one packet, one more than full packets in all lanes, and so on; the x
   // component of the direction changes sign at ray 440, which cuts a packet there.

@@ -73,8 +73,8 @@ class MeshBvh {
   /// the same origin and direction signs, within 2 degrees of each other, are traced as one
   /// packet, each node fetched and decoded once for the run, and up to eight packets are traced
   /// at once (a batch of fewer than 256 rays uses fewer). The rays with no such neighbour are
-  /// traced together as closest_hits does. Any rays are allowed; only the speed depends on the
-  /// coherence.
+  /// traced together as closest_hits does, or one at a time on a tree small enough to stay in
+  /// cache. Any rays are allowed; only the speed depends on the coherence.
   void closest_hits_coherent(std::span<const Ray> rays,
                              std::span<std::optional<MeshHit>> out) const;
   /// True if anything is hit with t in (ray.t_min, ray.t_max).
@@ -90,6 +90,14 @@ class MeshBvh {
   /// Bytes of the acceleration structure: wide nodes, vertices and triangle ids in leaf order,
   /// and the binary tree while it is kept. The mesh's own arrays are not counted.
   std::size_t memory_bytes() const;
+  /// Bytes the queries read: the wide nodes and the leaf blocks.
+  std::size_t query_bytes() const;
+  /// Below this many query bytes the tree stays in cache from ray to ray, and
+  /// closest_hits_coherent traces rays with no packet neighbour one at a time, which is then
+  /// faster than interleaving them: bunny00 (3.4 MB) cast random rays at 1.07 times Embree one
+  /// at a time and 0.87 in the stream, the dragon (40 MB) at 1.10 and 1.33
+  /// (docs/performance.md).
+  static constexpr std::size_t kStreamWorthBytes = std::size_t(8) << 20;
 
  private:
   const TriangleMesh* mesh_;
