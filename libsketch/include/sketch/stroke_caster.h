@@ -2,8 +2,8 @@
 // together. One sample at a time (as the pen moves), each ray first tests the leaf where the
 // previous one hit, and a hit there bounds the search. A whole stroke at once (a replay, a
 // refit) is traced in packets of consecutive samples, which share every node fetch and decode
-// (MeshBvh::closest_hits_coherent): on the bench's strokes over the dragon that is about 1.6
-// times as fast as one sample at a time (docs/performance.md). Either way the answers are
+// (MeshBvh::closest_hits_coherent): on the bench's strokes over the dragon that is about twice
+// as fast as one sample at a time (docs/performance.md). Either way the answers are
 // exactly MeshBvh::closest_hit's.
 #pragma once
 
