@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -180,6 +181,15 @@ TEST(EvaluateCurve, GeometryForDrawingAndAttachmentForExports) {
   const auto shape = evaluate_curve_geometry(curve, 0.5, 6);
   ASSERT_EQ(full.size(), shape.size());
   ASSERT_FALSE(full.empty());
+  ASSERT_EQ(full.size(), projected.pieces.size());
+  // How far a curve point can be from its nearest placed sample: half the largest gap between
+  // neighbouring samples, plus what smoothing and the fit moved (3 tolerances, as above).
+  double gap = 0;
+  for (std::size_t i = 1; i < projected.points.size(); ++i)
+    if (projected.points[i] && projected.points[i - 1])
+      gap = std::max(gap, length(projected.points[i]->point - projected.points[i - 1]->point));
+  const double reach = gap / 2 + 3 * curve.tolerance;
+  const TriangleMesh& sphere = f.scene.mesh(0);
   for (std::size_t k = 0; k < full.size(); ++k) {
     ASSERT_EQ(full[k].size(), shape[k].size());
     for (std::size_t i = 0; i < full[k].size(); ++i) {
@@ -188,9 +198,29 @@ TEST(EvaluateCurve, GeometryForDrawingAndAttachmentForExports) {
       EXPECT_EQ(full[k][i].arc_length, shape[k][i].arc_length);
       EXPECT_EQ(shape[k][i].surface, kViewPlane);  // not attached
       EXPECT_EQ(shape[k][i].triangle, -1);
-      // Attached: on the sphere (surface 0), to the triangle of the nearest placed sample.
-      EXPECT_EQ(full[k][i].surface, 0);
-      EXPECT_GE(full[k][i].triangle, 0);
+      // Attached: on the sphere (surface 0), to the triangle of the nearest placed sample of
+      // the piece, a triangle next to the point.
+      const CurvePoint& p = full[k][i];
+      EXPECT_EQ(p.surface, 0);
+      ASSERT_GE(p.triangle, 0);
+      const SurfaceHit* nearest = nullptr;
+      for (std::size_t j = projected.pieces[k].first; j <= projected.pieces[k].last; ++j) {
+        const auto& h = projected.points[j];
+        if (h && (!nearest || length(h->point - p.position) < length(nearest->point - p.position)))
+          nearest = &*h;
+      }
+      ASSERT_NE(nearest, nullptr);
+      EXPECT_EQ(p.triangle, nearest->triangle);
+      EXPECT_LE(length(nearest->point - p.position), reach);
+      const auto& tri = sphere.triangles[static_cast<std::size_t>(p.triangle)];
+      Vec3d centroid{0, 0, 0};
+      double edge = 0;
+      for (int v = 0; v < 3; ++v) {
+        centroid = centroid + Vec3d(sphere.positions[tri[v]]) / 3.0;
+        edge = std::max(edge, length(Vec3d(sphere.positions[tri[v]]) -
+                                     Vec3d(sphere.positions[tri[(v + 1) % 3]])));
+      }
+      EXPECT_LE(length(centroid - p.position), reach + edge);
     }
   }
 }
