@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <limits>
 
 #include "float8.h"
 #include "sketch/bbox.h"
@@ -85,9 +86,14 @@ inline unsigned intersect_children(const WideNode& node, const WideRay& r, float
 /// the best is never skipped because of rounding. Results then depend on the set of hits alone,
 /// not on the visiting order (see WideTraversal::closest).
 inline constexpr float kPruneSlack = 1.0f / 65536.0f;
+/// The slack is at least the smallest normal float, so that a tie at t = 0 (a ray with a negative
+/// t_min that starts on a shared edge) is kept too: relative slack alone gives a bound of 0 there,
+/// and the triangle found second, even with the lower id, would fail t < bound.
+inline constexpr float kPruneSlackFloor = std::numeric_limits<float>::min();
 
 inline float prune_bound(float best_t, float ray_t_max) {
-  const float b = best_t + (best_t < 0 ? -best_t : best_t) * kPruneSlack;
+  const float relative = (best_t < 0 ? -best_t : best_t) * kPruneSlack;
+  const float b = best_t + (relative > kPruneSlackFloor ? relative : kPruneSlackFloor);
   return b < ray_t_max ? b : ray_t_max;
 }
 

@@ -364,6 +364,42 @@ TEST(MeshBvh, PacketsAndLoneRaysOnATreeTooBigToStayInCacheEqualOneByOne) {
   EXPECT_GT(hits, 3000);  // the stroke rays meet the soup
 }
 
+TEST(MeshBvh, TiesAtTZeroGoToTheLowestIdInEveryMode) {
+  // Rays that start on the mesh (t_min < 0), at the midpoint of a shared edge: both triangles
+  // are hit at t = 0 exactly, and the lower id must win, whichever is found first.
+  const int n = 16;
+  const TriangleMesh g = grid(n);
+  MeshBvh::Options small_leaves;
+  small_leaves.sah.max_leaf_size = 1;  // the two triangles of an edge in different leaves
+  for (const MeshBvh::Options& options : {MeshBvh::Options{}, small_leaves}) {
+    const MeshBvh mb(g, options);
+    std::vector<Ray> rays;
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const float x = static_cast<float>(i) / n, y = static_cast<float>(j) / n;
+        const float h = 0.5f / n;
+        for (const Vec3f o :
+             {Vec3f{x + h, y + h, 0}, Vec3f{x + 2 * h, y + h, 0}, Vec3f{x + h, y + 2 * h, 0}}) {
+          if (o.x >= 1 || o.y >= 1) continue;  // on the border: one triangle only
+          Ray r{o, {0.1f, -0.2f, 1.0f}};
+          r.t_min = -1;
+          rays.push_back(r);
+        }
+      }
+    std::vector<std::optional<MeshHit>> stream(rays.size()), packets(rays.size());
+    mb.closest_hits(rays, stream);
+    mb.closest_hits_coherent(rays, packets);
+    for (int i = 0; i < static_cast<int>(rays.size()); ++i) {
+      const auto truth = closest_hit_brute_force(g, rays[i]);
+      ASSERT_TRUE(truth) << i;
+      EXPECT_EQ(truth->t, 0.0f) << i;
+      expect_same(mb.closest_hit(rays[i]), truth, i);
+      expect_same(stream[i], truth, i);
+      expect_same(packets[i], truth, i);
+    }
+  }
+}
+
 TEST(MeshBvh, PacketsOfAnyLengthEqualOneByOne) {
   // Fewer rays than one packet, one more than full packets in all lanes, and so on; the x
   // component of the direction changes sign at ray 440, which cuts a packet there.
