@@ -250,7 +250,12 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
   // LeafTester has no default constructor: the lanes' testers live in raw storage.
   alignas(LeafTester) unsigned char storage[detail::kPacketLanes * kP * sizeof(LeafTester)];
   auto* testers = reinterpret_cast<LeafTester*>(storage);
-  std::vector<std::size_t> lone;  // rays that share a packet with no neighbour
+  // Rays with no packet neighbour (a coarse grid, random rays): one at a time while the tree
+  // stays in cache, else collected and cast together through the stream, which overlaps their
+  // cache misses.
+  const bool stream_lone = query_bytes() >= kStreamWorthBytes;
+  std::vector<std::size_t> lone;
+  std::vector<Ray> lone_rays;
   detail::traverse_wide_packets(
       wide_, rays,
       [&](int lane, std::size_t first, int count) {
@@ -267,18 +272,15 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
           out[first + j] = b.found ? std::optional<MeshHit>(b.hit) : std::nullopt;
         }
       },
-      [&](std::size_t i) { lone.push_back(i); });
+      [&](std::size_t i) {
+        if (!stream_lone) {
+          out[i] = closest_hit(rays[i]);
+          return;
+        }
+        lone.push_back(i);
+        lone_rays.push_back(rays[i]);
+      });
   if (lone.empty()) return;
-  // Rays with no packet neighbour (a coarse grid, random rays): one at a time while the tree
-  // stays in cache, else together through the stream, which overlaps their cache misses.
-  if (query_bytes() < kStreamWorthBytes) {
-    for (const std::size_t i : lone)
-      out[i] = closest_hit(rays[i]);
-    return;
-  }
-  std::vector<Ray> lone_rays(lone.size());
-  for (std::size_t k = 0; k < lone.size(); ++k)
-    lone_rays[k] = rays[lone[k]];
   std::vector<std::optional<MeshHit>> lone_hits(lone.size());
   closest_hits(lone_rays, lone_hits);
   for (std::size_t k = 0; k < lone.size(); ++k)

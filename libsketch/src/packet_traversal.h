@@ -43,7 +43,7 @@ static_assert(kPacketSize % kGroup == 0 && kPacketSize <= 32, "rays are bits of 
 /// Rays in one packet are at most this far in angle from its first ray: about 2 degrees. A
 /// stroke's samples 1.5 px apart on a 1600 px wide, 30 degree view span about 1.2 degrees over
 /// 32 samples and stay one packet; the pixels of a coarse grid, 25 px apart, do not, and are
-/// faster one at a time (docs/performance.md).
+/// faster as lone rays (docs/performance.md).
 inline constexpr float kPacketSpreadCos = 0.99939f;
 
 /// Can rays a (a packet's first ray) and b share a packet: the same origin, bit for bit, the same

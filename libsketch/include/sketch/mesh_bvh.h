@@ -94,9 +94,9 @@ class MeshBvh {
   std::size_t query_bytes() const;
   /// Below this many query bytes the tree stays in cache from ray to ray, and
   /// closest_hits_coherent traces rays with no packet neighbour one at a time, which is then
-  /// faster than interleaving them: bunny00 (3.4 MB) cast random rays at 1.07 times Embree one
-  /// at a time and 0.87 in the stream, the dragon (40 MB) at 1.10 and 1.33
-  /// (docs/performance.md).
+  /// faster than interleaving them: bunny00 (3.3 MB in the bench's MB column) cast random rays
+  /// at 1.07 times Embree one at a time and 0.87 in the stream, the dragon (37.7 MB) at 1.10 and
+  /// 1.33 (docs/performance.md).
   static constexpr std::size_t kStreamWorthBytes = std::size_t(8) << 20;
 
  private:
