@@ -366,7 +366,9 @@ TEST(MeshBvh, PacketsAndLoneRaysOnATreeTooBigToStayInCacheEqualOneByOne) {
 
 TEST(MeshBvh, TiesAtTZeroGoToTheLowestIdInEveryMode) {
   // Rays that start on the mesh (t_min < 0), at the midpoint of a shared edge: both triangles
-  // are hit at t = 0 exactly, and the lower id must win, whichever is found first.
+  // are hit at t = 0 exactly, and the lower id must win, whichever is found first. Each midpoint
+  // sends three rays a fraction of a degree apart, so that closest_hits_coherent traces them as
+  // one packet.
   const int n = 16;
   const TriangleMesh g = grid(n);
   MeshBvh::Options small_leaves;
@@ -381,9 +383,12 @@ TEST(MeshBvh, TiesAtTZeroGoToTheLowestIdInEveryMode) {
         for (const Vec3f o :
              {Vec3f{x + h, y + h, 0}, Vec3f{x + 2 * h, y + h, 0}, Vec3f{x + h, y + 2 * h, 0}}) {
           if (o.x >= 1 || o.y >= 1) continue;  // on the border: one triangle only
-          Ray r{o, {0.1f, -0.2f, 1.0f}};
-          r.t_min = -1;
-          rays.push_back(r);
+          for (const Vec3f d :
+               {Vec3f{0.1f, -0.2f, 1.0f}, Vec3f{0.11f, -0.2f, 1.0f}, Vec3f{0.1f, -0.21f, 1.0f}}) {
+            Ray r{o, d};
+            r.t_min = -1;
+            rays.push_back(r);
+          }
         }
       }
     std::vector<std::optional<MeshHit>> stream(rays.size()), packets(rays.size());
