@@ -10,9 +10,11 @@ add_library(sketch
   src/huge_page_allocator.cpp
   src/mesh.cpp
   src/mesh_bvh.cpp
+  src/obj_file.cpp
   src/off_file.cpp
   src/plane.cpp
   src/plane_fit.cpp
+  src/ply_file.cpp
   src/stroke_csv.cpp
   src/triangle.cpp
   src/wide_bvh.cpp

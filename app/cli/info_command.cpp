@@ -12,13 +12,16 @@ int run_info(const std::vector<std::string>& argv) {
   const std::string path = args.required("mesh");
   const app::LoadedMesh loaded = load_mesh_reporting(path);
   const TriangleMesh& mesh = loaded.mesh;
-  const BBox b = mesh.bounds();
+  const WorldBounds b = mesh.world_bounds();
+  const Vec3d& o = mesh.origin;
   std::printf("mesh: %s\n", path.c_str());
   std::printf("vertices: %zu\ntriangles: %zu\n", mesh.positions.size(), mesh.triangle_count());
   std::printf("degenerate triangles: %zu\nnon-finite vertices: %zu\n",
               loaded.report.degenerate_triangles, loaded.report.non_finite_vertices);
-  std::printf("bounds: [%.9g %.9g %.9g] - [%.9g %.9g %.9g]\n", b.lower.x, b.lower.y, b.lower.z,
-              b.upper.x, b.upper.y, b.upper.z);
+  std::printf("bounds: [%.12g %.12g %.12g] - [%.12g %.12g %.12g]\n", b.lower.x, b.lower.y,
+              b.lower.z, b.upper.x, b.upper.y, b.upper.z);
+  // Vertices are stored as floats relative to this point (double); see the README.
+  std::printf("origin: %.17g %.17g %.17g\n", o.x, o.y, o.z);
   for (BvhBuilder builder : {BvhBuilder::sah, BvhBuilder::median}) {
     const TimedBvh timed = build_timed(mesh, builder);
     const BvhStats s = timed.bvh->stats();

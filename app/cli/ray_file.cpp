@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "cli/arguments.h"
+#include "sketch/mesh.h"
 
 namespace sketch::cli {
 
@@ -34,6 +35,8 @@ std::vector<RayD> read_rays(std::istream& in, const std::string& name) {
       }
       if (used != word.size()) fail("'" + word + "' is not a number");
       if (!std::isfinite(v[count])) fail("'" + word + "' is not finite");
+      if (std::abs(v[count]) > kMaxCoordinate)
+        fail("'" + word + "' is too large (coordinates must be within +-1e38)");
       ++count;
     }
     if (count != 6)

@@ -26,12 +26,18 @@ int run_raycast(const std::vector<std::string>& argv) {
   // Cast everything first, then write, so the timing is of the queries alone.
   std::vector<std::optional<MeshHit>> hits(rays.size());
   std::vector<char> occluded(any_hit ? rays.size() : 0);
+  // The rays are in world coordinates; the BVH is in the mesh's own frame. The origin is
+  // subtracted in double before rounding, so a georeferenced scan loses nothing. A
+  // translation leaves t, triangle and barycentrics as they are.
+  std::vector<Ray> local(rays.size());
+  for (std::size_t i = 0; i < rays.size(); ++i)
+    local[i] = RayD{rays[i].origin - loaded.mesh.origin, rays[i].direction}.to_float();
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < rays.size(); ++i) {
     if (any_hit)
-      occluded[i] = timed.bvh->any_hit(rays[i].to_float());
+      occluded[i] = timed.bvh->any_hit(local[i]);
     else
-      hits[i] = timed.bvh->closest_hit(rays[i].to_float());
+      hits[i] = timed.bvh->closest_hit(local[i]);
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,8 +7,6 @@
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkGenericDataObjectReader.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 #include <vtkXMLPolyDataReader.h>
@@ -19,6 +17,8 @@
 #include <fstream>
 
 #include "common/vtk_mesh_adapter.h"
+#include "sketch/obj_file.h"
+#include "sketch/ply_file.h"
 
 namespace sketch::app {
 namespace {
@@ -85,19 +85,17 @@ LoadedMesh load_mesh(const std::string& path) {
   }
   const std::string ext = lower_extension(path);
   LoadedMesh loaded;
+  // PLY, OBJ and OFF go through libsketch's readers, which keep the file's precision (double
+  // coordinates survive); the others through VTK's.
   if (ext == ".off") {
     loaded.mesh = read_off_file(path);
+  } else if (ext == ".ply") {
+    loaded.mesh = read_ply_file(path);
+  } else if (ext == ".obj") {
+    loaded.mesh = read_obj_file(path);
   } else {
     vtkSmartPointer<vtkAlgorithm> reader;
-    if (ext == ".ply") {
-      auto r = vtkSmartPointer<vtkPLYReader>::New();
-      r->SetFileName(path.c_str());
-      reader = r;
-    } else if (ext == ".obj") {
-      auto r = vtkSmartPointer<vtkOBJReader>::New();
-      r->SetFileName(path.c_str());
-      reader = r;
-    } else if (ext == ".stl") {
+    if (ext == ".stl") {
       auto r = vtkSmartPointer<vtkSTLReader>::New();
       r->SetFileName(path.c_str());
       reader = r;
@@ -113,7 +111,11 @@ LoadedMesh load_mesh(const std::string& path) {
       throw MeshFileError(path + ": unknown mesh format '" + ext +
                           "' (supported: " + supported_mesh_extensions() + ")");
     }
-    loaded.mesh = to_triangle_mesh(run_reader(reader, path));
+    try {
+      loaded.mesh = to_triangle_mesh(run_reader(reader, path));
+    } catch (const std::range_error& e) {
+      throw MeshFileError(path + ": " + e.what());
+    }
   }
   if (loaded.mesh.triangles.empty()) throw MeshFileError(path + ": the file holds no triangles");
   try {

@@ -13,12 +13,13 @@ TriangleMesh to_triangle_mesh(vtkPolyData* poly) {
   TriangleMesh mesh;
   vtkPoints* points = poly->GetPoints();
   const vtkIdType np = points ? points->GetNumberOfPoints() : 0;
-  mesh.positions.resize(static_cast<std::size_t>(np));
+  std::vector<Vec3d> world(static_cast<std::size_t>(np));
   for (vtkIdType i = 0; i < np; ++i) {
     double p[3];
     points->GetPoint(i, p);
-    mesh.positions[i] = Vec3f(Vec3d{p[0], p[1], p[2]});
+    world[static_cast<std::size_t>(i)] = {p[0], p[1], p[2]};
   }
+  set_world_positions(mesh, world);
   std::vector<std::uint32_t> ids;
   if (vtkCellArray* polys = poly->GetPolys()) {
     auto it = vtk::TakeSmartPointer(polys->NewIterator());

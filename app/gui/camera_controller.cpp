@@ -60,7 +60,7 @@ void CameraController::zoom(double factor) {
   fit_clipping_range();
 }
 
-void CameraController::reset(const BBox& bounds) {
+void CameraController::reset(const WorldBounds& bounds) {
   if (bounds.empty()) {
     renderer_->ResetCamera();
   } else {
@@ -71,7 +71,7 @@ void CameraController::reset(const BBox& bounds) {
   fit_clipping_range();
 }
 
-void CameraController::preset(ViewPreset view, const BBox& bounds) {
+void CameraController::preset(ViewPreset view, const WorldBounds& bounds) {
   vtkCamera* c = camera();
   Vec3d dir{0, 0, 1}, up{0, 1, 0};
   switch (view) {
@@ -94,7 +94,7 @@ void CameraController::preset(ViewPreset view, const BBox& bounds) {
       dir = {0, -1, 0}, up = {0, 0, 1};
       break;
   }
-  const Vec3d focal = bounds.empty() ? Vec3d{} : Vec3d(bounds.center());
+  const Vec3d focal = bounds.empty() ? Vec3d{} : bounds.center();
   const Vec3d pos = focal + dir;
   c->SetFocalPoint(focal.x, focal.y, focal.z);
   c->SetPosition(pos.x, pos.y, pos.z);

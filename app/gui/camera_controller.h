@@ -24,9 +24,9 @@ class CameraController {
   /// factor > 1 moves closer (or shrinks the parallel scale).
   void zoom(double factor);
   /// Frames `bounds` looking from the current direction.
-  void reset(const BBox& bounds);
+  void reset(const WorldBounds& bounds);
   /// Looks at `bounds` from a standard direction (+y up, front looks down -z).
-  void preset(ViewPreset view, const BBox& bounds);
+  void preset(ViewPreset view, const WorldBounds& bounds);
 
   /// The camera contract's view of the renderer's camera for a viewport of w x h pixels.
   Camera to_sketch(double viewport_width, double viewport_height) const;

@@ -23,9 +23,9 @@ namespace {
 constexpr int kMaxRecent = 8;
 constexpr int kAutosaveMs = 60'000;
 
-DocumentPlane default_plane(const BBox& bounds) {
+DocumentPlane default_plane(const WorldBounds& bounds) {
   DocumentPlane p;
-  p.plane.point = bounds.empty() ? Vec3d{} : Vec3d(bounds.center());
+  p.plane.point = bounds.empty() ? Vec3d{} : bounds.center();
   p.plane.normal = {0, 0, 1};
   return p;
 }

@@ -284,12 +284,13 @@ void MainWindow::on_meshes_changed() {
   actors_->clear_meshes();
   std::size_t triangles = 0;
   double build_ms = 0;
+  // Meshes are drawn where their transforms put them (surface i is scan i).
+  int surface = 0;
   for (const LoadedScan& s : session_->scans()) {
-    actors_->add_mesh(s.surface);
+    actors_->add_mesh(s.surface, session_->scene().placement(surface++));
     triangles += s.mesh->triangle_count();
     build_ms += s.build_ms;
   }
-  // Meshes are drawn where their transforms put them.
   triangles_label_->setText(tr("%1 triangles, BVH %2 ms").arg(triangles).arg(build_ms, 0, 'f', 1));
   if (first_frame_ && !session_->scans().empty()) {
     view_->camera_controller().reset(session_->bounds());

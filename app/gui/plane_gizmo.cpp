@@ -41,13 +41,13 @@ PlaneGizmo::~PlaneGizmo() {
   widget_->Off();
 }
 
-void PlaneGizmo::show(const DrawingPlane& plane, const BBox& bounds) {
+void PlaneGizmo::show(const DrawingPlane& plane, const WorldBounds& bounds) {
   plane_ = plane;
   auto* r = static_cast<vtkImplicitPlaneRepresentation*>(widget_->GetRepresentation());
-  BBox b = bounds;
+  WorldBounds b = bounds;
   if (b.empty()) {
-    b.grow(Vec3f(plane.point) - Vec3f{1, 1, 1});
-    b.grow(Vec3f(plane.point) + Vec3f{1, 1, 1});
+    b.grow(plane.point - Vec3d{1, 1, 1});
+    b.grow(plane.point + Vec3d{1, 1, 1});
   }
   double box[6] = {b.lower.x, b.upper.x, b.lower.y, b.upper.y, b.lower.z, b.upper.z};
   r->PlaceWidget(box);

@@ -23,7 +23,7 @@ class PlaneGizmo {
              std::function<void(const DrawingPlane&, bool finished)> moved);
   ~PlaneGizmo();
 
-  void show(const DrawingPlane& plane, const BBox& bounds);
+  void show(const DrawingPlane& plane, const WorldBounds& bounds);
   void hide();
 
  private:

@@ -112,7 +112,7 @@ void PlanePanel::preset(const Vec3d& normal, const QString& name) {
                        ? DrawingPlane{}
                        : session_.document().planes[session_.active_plane].plane;
   if (session_.document().planes.empty() && !session_.bounds().empty())
-    p.point = Vec3d(session_.bounds().center());
+    p.point = session_.bounds().center();
   p.normal = normal;
   set_active(p, tr("%1 plane").arg(name));
 }
@@ -162,7 +162,7 @@ void PlanePanel::fit_to_selected_stroke() {
 void PlanePanel::add_plane() {
   std::vector<DocumentPlane> planes = session_.document().planes;
   DocumentPlane p;
-  p.plane.point = session_.bounds().empty() ? Vec3d{} : Vec3d(session_.bounds().center());
+  p.plane.point = session_.bounds().empty() ? Vec3d{} : session_.bounds().center();
   const Camera c = view_camera_();
   p.plane.normal = -normalize(c.focal_point - c.position);
   planes.push_back(p);

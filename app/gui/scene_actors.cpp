@@ -3,6 +3,7 @@
 #include <vtkActor.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkMatrix4x4.h>
 #include <vtkPlaneSource.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -17,12 +18,21 @@
 
 namespace sketch::gui {
 
+Vec3d display_origin(const std::vector<Vec3d>& points) {
+  WorldBounds b;
+  for (const Vec3d& p : points)
+    if (is_finite(p)) b.grow(p);
+  return b.empty() ? Vec3d{} : choose_origin(b);
+}
+
 vtkSmartPointer<vtkPolyData> polyline(const std::vector<Vec3d>& points,
-                                      const std::vector<double>& widths) {
+                                      const std::vector<double>& widths, const Vec3d& origin) {
   vtkNew<vtkPoints> pts;
   pts->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
-  for (std::size_t i = 0; i < points.size(); ++i)
-    pts->SetPoint(static_cast<vtkIdType>(i), points[i].x, points[i].y, points[i].z);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3d p = points[i] - origin;
+    pts->SetPoint(static_cast<vtkIdType>(i), p.x, p.y, p.z);
+  }
   vtkNew<vtkCellArray> lines;
   lines->InsertNextCell(static_cast<vtkIdType>(points.size()));
   for (std::size_t i = 0; i < points.size(); ++i)
@@ -45,12 +55,17 @@ SceneActors::SceneActors(vtkRenderer* renderer) : renderer_(renderer) {}
 
 SceneActors::~SceneActors() = default;
 
-void SceneActors::add_mesh(vtkPolyData* surface) {
+void SceneActors::add_mesh(vtkPolyData* surface, const AffineTransform& placement) {
+  vtkNew<vtkMatrix4x4> matrix;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c)
+      matrix->SetElement(r, c, placement.m[static_cast<std::size_t>(4 * r + c)]);
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(surface);
   mapper->ScalarVisibilityOff();
   auto actor = vtkSmartPointer<vtkActor>::New();
   actor->SetMapper(mapper);
+  actor->SetUserMatrix(matrix);
   actor->GetProperty()->SetColor(0.86, 0.84, 0.78);
   actor->GetProperty()->SetSpecular(0.15);
   actor->PickableOff();
@@ -65,12 +80,12 @@ void SceneActors::clear_meshes() {
 }
 
 void SceneActors::set_planes(const std::vector<DrawingPlane>& planes, int active,
-                             const BBox& scene_bounds) {
+                             const WorldBounds& scene_bounds) {
   for (auto& a : planes_)
     renderer_->RemoveActor(a);
   planes_.clear();
   const double extent =
-      scene_bounds.empty() ? 1.0 : std::max(1e-6f, length(scene_bounds.diagonal())) * 0.75;
+      scene_bounds.empty() ? 1.0 : std::max(1e-6, length(scene_bounds.diagonal())) * 0.75;
   for (std::size_t i = 0; i < planes.size(); ++i) {
     const DrawingPlane& p = planes[i];
     Vec3d u, v;
@@ -85,6 +100,7 @@ void SceneActors::set_planes(const std::vector<DrawingPlane>& planes, int active
       source->SetPoint1(p1.x, p1.y, p1.z);
       source->SetPoint2(p2.x, p2.y, p2.z);
       source->SetResolution(pass == 0 ? 1 : 20, pass == 0 ? 1 : 20);
+      source->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
       vtkNew<vtkPolyDataMapper> mapper;
       mapper->SetInputConnection(source->GetOutputPort());
       auto actor = vtkSmartPointer<vtkActor>::New();
@@ -115,7 +131,11 @@ void SceneActors::set_strokes(const std::vector<DisplayCurve>& curves, StrokeSty
     std::vector<double> radii(c.widths.size());
     std::transform(c.widths.begin(), c.widths.end(), radii.begin(),
                    [](double w) { return std::max(w * 0.5, 1e-9); });
-    const auto line = polyline(c.points, radii);
+    // Far from the world origin (a georeferenced scan) the curve is drawn relative to a
+    // round origin of its own, which goes into the actor's position in double: VTK's filters
+    // and buffers hold floats.
+    const Vec3d origin = display_origin(c.points);
+    const auto line = polyline(c.points, radii, origin);
     vtkNew<vtkPolyDataMapper> mapper;
     if (style == StrokeStyle::tube) {
       vtkNew<vtkTubeFilter> tube;
@@ -139,6 +159,7 @@ void SceneActors::set_strokes(const std::vector<DisplayCurve>& curves, StrokeSty
     mapper->ScalarVisibilityOff();
     auto actor = vtkSmartPointer<vtkActor>::New();
     actor->SetMapper(mapper);
+    actor->SetPosition(origin.x, origin.y, origin.z);
     auto* prop = actor->GetProperty();
     if (c.selected)
       prop->SetColor(1.0, 1.0, 0.3);
@@ -155,9 +176,11 @@ void SceneActors::set_preview(const std::vector<Vec3d>& points) {
   preview_ = nullptr;
   if (points.size() < 2) return;
   vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputData(polyline(points));
+  const Vec3d origin = display_origin(points);
+  mapper->SetInputData(polyline(points, {}, origin));
   preview_ = vtkSmartPointer<vtkActor>::New();
   preview_->SetMapper(mapper);
+  preview_->SetPosition(origin.x, origin.y, origin.z);
   preview_->GetProperty()->SetColor(1.0, 0.85, 0.2);
   preview_->GetProperty()->SetLineWidth(2.0);
   preview_->GetProperty()->LightingOff();

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "sketch/bbox.h"
+#include "sketch/affine_transform.h"
+#include "sketch/mesh.h"
 #include "sketch/plane.h"
 #include "sketch/vec.h"
 
@@ -33,10 +35,12 @@ class SceneActors {
   explicit SceneActors(vtkRenderer* renderer);
   ~SceneActors();
 
-  void add_mesh(vtkPolyData* surface);
+  /// A mesh in its own frame, drawn where `placement` (Scene::placement) puts it: the
+  /// origin of a georeferenced scan goes into the actor's matrix (double), not its points.
+  void add_mesh(vtkPolyData* surface, const AffineTransform& placement);
   void clear_meshes();
   /// Grid size used for unbounded planes.
-  void set_planes(const std::vector<DrawingPlane>& planes, int active, const BBox& scene_bounds);
+  void set_planes(const std::vector<DrawingPlane>& planes, int active, const WorldBounds& scene_bounds);
   void set_strokes(const std::vector<DisplayCurve>& curves, StrokeStyle style,
                    const Vec3d& view_direction);
   /// The stroke being drawn, as a thin polyline; empty clears it.
@@ -48,8 +52,13 @@ class SceneActors {
   vtkSmartPointer<vtkActor> preview_;
 };
 
-/// A polyline (one line cell) with a "width" point array when widths are given.
+/// A polyline (one line cell) with a "width" point array when widths are given, its points
+/// taken relative to `origin` (the actor is placed there).
 vtkSmartPointer<vtkPolyData> polyline(const std::vector<Vec3d>& points,
-                                      const std::vector<double>& widths = {});
+                                      const std::vector<double>& widths = {},
+                                      const Vec3d& origin = {});
+/// Where to draw these points from: (0, 0, 0) near the world origin, else a round point near
+/// them (choose_origin), so the floats VTK draws with lose nothing.
+Vec3d display_origin(const std::vector<Vec3d>& points);
 
 }  // namespace sketch::gui

@@ -7,20 +7,22 @@ namespace sketch::gui {
 
 Session::Session(QObject* parent) : QObject(parent) {}
 
-BBox Session::bounds() const {
-  BBox b;
+WorldBounds Session::bounds() const {
+  WorldBounds b;
   for (std::size_t i = 0; i < scans_.size(); ++i) {
     const BBox local = scans_[i].mesh->bounds();
-    const AffineTransform& t = document_.meshes[i].transform;
+    if (local.empty()) continue;
+    const AffineTransform t =
+        document_.meshes[i].transform * AffineTransform::translation(scans_[i].mesh->origin);
     for (int c = 0; c < 8; ++c) {
       const Vec3d corner{(c & 1) ? local.upper.x : local.lower.x,
                          (c & 2) ? local.upper.y : local.lower.y,
                          (c & 4) ? local.upper.z : local.lower.z};
-      b.grow(Vec3f(t.apply_point(corner)));
+      b.grow(t.apply_point(corner));
     }
   }
   for (const DocumentPlane& p : document_.planes)
-    if (p.plane.bounded() || b.empty()) b.grow(Vec3f(p.plane.point));
+    if (p.plane.bounded() || b.empty()) b.grow(p.plane.point);
   return b;
 }
 

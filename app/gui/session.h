@@ -30,7 +30,7 @@ class Session : public QObject {
   /// Where Ctrl+S saves; empty for a document never saved.
   const QString& path() const { return path_; }
   bool modified() const { return !undo_.isClean(); }
-  BBox bounds() const;
+  WorldBounds bounds() const;
 
   /// Replaces everything (New, Open): clears the undo history.
   void reset(Document document, std::vector<LoadedScan> scans, const QString& path);

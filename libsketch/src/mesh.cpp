@@ -1,5 +1,7 @@
 #include "sketch/mesh.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,6 +12,47 @@ BBox TriangleMesh::bounds() const {
   for (const Vec3f& p : positions)
     if (is_finite(p)) b.grow(p);
   return b;
+}
+
+WorldBounds TriangleMesh::world_bounds() const {
+  const BBox b = bounds();
+  WorldBounds w;
+  if (b.empty()) return w;
+  w.grow(origin + Vec3d(b.lower));
+  w.grow(origin + Vec3d(b.upper));
+  return w;
+}
+
+Vec3d choose_origin(const WorldBounds& bounds) {
+  const Vec3d c = bounds.center();
+  const Vec3d d = bounds.diagonal();
+  if (!is_finite(c) || !is_finite(d)) return {};
+  const double extent = std::max({d.x, d.y, d.z, 0.0});
+  const double far = std::max({std::abs(c.x), std::abs(c.y), std::abs(c.z)});
+  if (far <= extent) return {};
+  const double step = extent >= 10 ? std::pow(10.0, std::floor(std::log10(extent))) : 1.0;
+  auto round_to = [step](double v) { return std::round(v / step) * step; };
+  return {round_to(c.x), round_to(c.y), round_to(c.z)};
+}
+
+void set_world_positions(TriangleMesh& mesh, std::span<const Vec3d> world) {
+  WorldBounds b;
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    const Vec3d& p = world[i];
+    if (!is_finite(p)) continue;
+    if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) > kMaxCoordinate) {
+      std::ostringstream msg;
+      msg << "vertex " << i << " (" << p.x << " " << p.y << " " << p.z
+          << ") is too far from the origin (coordinates must be within +-" << kMaxCoordinate
+          << ")";
+      throw std::range_error(msg.str());
+    }
+    b.grow(p);
+  }
+  mesh.origin = b.empty() ? Vec3d{} : choose_origin(b);
+  mesh.positions.resize(world.size());
+  for (std::size_t i = 0; i < world.size(); ++i)
+    mesh.positions[i] = Vec3f(world[i] - mesh.origin);
 }
 
 BBox TriangleMesh::triangle_bounds(std::size_t k) const {

@@ -1,6 +1,7 @@
 #include "sketch/off_file.h"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -85,16 +86,22 @@ TriangleMesh read_off(std::istream& in, const std::string& name) {
   lines.require(nv < kMaxCount && nf < kMaxCount, "vertex or face count is absurdly large");
 
   TriangleMesh mesh;
-  mesh.positions.reserve(std::min<std::size_t>(nv, 1 << 24));
+  std::vector<Vec3d> world;
+  world.reserve(std::min<std::size_t>(nv, 1 << 24));
   for (std::size_t i = 0; i < nv; ++i) {
     if (!lines.next(tok))
       lines.fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) +
                  " vertices");
-    Vec3f p;
+    Vec3d p;
     lines.require(tok.size() >= 3 && parse(tok[0], p.x) && parse(tok[1], p.y) && parse(tok[2], p.z),
                   "vertex " + std::to_string(i) + ": expected three numbers");
-    mesh.positions.push_back(p);
+    for (std::size_t a = 0; a < 3; ++a)
+      lines.require(!(std::abs(p[a]) > kMaxCoordinate),
+                    "vertex " + std::to_string(i) + ": coordinate '" + std::string(tok[a]) +
+                        "' is too large (at most 1e38 in magnitude)");
+    world.push_back(p);
   }
+  set_world_positions(mesh, world);
   std::vector<std::uint32_t> poly;
   for (std::size_t f = 0; f < nf; ++f) {
     if (!lines.next(tok))

@@ -270,6 +270,95 @@ class AppTest : public QObject {
     QVERIFY(w.grab().save(QString(SKETCH_ACTUAL_DIR) + "/sketch3d-window.png"));
   }
 
+  /// The sphere moved to UTM-like coordinates, drawn on through the same view moved with it:
+  /// the same stroke plus the offset, and the same picture (the mesh's origin is in its actor's
+  /// matrix, in double; floats in world coordinates would be a quarter unit off and jitter).
+  void drawingOnAGeoreferencedScan() {
+    const Vec3d offset{500000, 4000000, 100};
+    const QString moved = dir_.path() + "/sphere_utm.off";
+    {
+      std::ofstream f(moved.toStdString());
+      f.precision(17);
+      f << "OFF\n" << mesh_->positions.size() << " " << mesh_->triangle_count() << " 0\n";
+      for (std::size_t i = 0; i < mesh_->positions.size(); ++i) {
+        const Vec3d p = mesh_->world_position(i) + offset;
+        f << p.x << " " << p.y << " " << p.z << "\n";
+      }
+      for (const auto& t : mesh_->triangles)
+        f << "3 " << t[0] << " " << t[1] << " " << t[2] << "\n";
+    }
+    auto draw = [&](const QString& mesh, const Vec3d& shift, QImage& image) {
+      MainWindow w;
+      w.resize(900, 640);
+      w.show();
+      QSignalSpy opened(&w.files(), &DocumentFiles::opened);
+      w.files().new_document({mesh}, {}, false);
+      if (!opened.wait(60000)) qFatal("the mesh did not load");
+      w.strokes_panel().hide();
+      w.view().setFixedSize(480, 360);
+      QTest::qWait(100);
+      Camera c = front_camera();
+      c.position += shift;
+      c.focal_point += shift;
+      w.view().camera_controller().apply(c);
+      std::vector<PenSample> samples;
+      for (int i = 0; i <= 200; ++i) {
+        PenSample s;
+        s.x = 60 + 1.8 * i;
+        s.y = 180 + 60 * std::sin(i / 30.0);
+        s.pressure = 0.3 + 0.7 * i / 200;
+        s.time = i / 200.0;
+        samples.push_back(s);
+      }
+      replay_stroke(w, samples);
+      w.strokes_panel().select(std::nullopt);
+      w.view().render();
+      image = w.view().grabFramebuffer();
+      return w.session().document().strokes.at(0);
+    };
+    QImage near_image, far_image;
+    const DrawnStroke near = draw(sphere_, {}, near_image);
+    const DrawnStroke far = draw(moved, offset, far_image);
+    QCOMPARE(far.projection.points.size(), near.projection.points.size());
+    int hits = 0, misses = 0;
+    for (std::size_t i = 0; i < near.projection.points.size(); ++i) {
+      const auto &a = near.projection.points[i], &b = far.projection.points[i];
+      QCOMPARE(b.has_value(), a.has_value());
+      if (!a) {
+        ++misses;
+        continue;
+      }
+      ++hits;
+      const double off = length(b->point - offset - a->point);
+      QVERIFY2(off < 1e-6, qPrintable(QString("sample %1 is %2 off").arg(i).arg(off)));
+    }
+    QVERIFY(hits > 100 && misses > 10);  // the stroke crosses the sphere's outline
+    QVERIFY(std::abs(far.length() - near.length()) < 1e-6);
+    // The stroke is thin (under 1% of the view): count its own colour as well.
+    auto stroke_pixels = [](const QImage& image) {
+      int n = 0;
+      for (int y = 0; y < image.height(); ++y)
+        for (int x = 0; x < image.width(); ++x) {
+          const QColor c = image.pixelColor(x, y);
+          n += c.red() > c.green() + 60 && c.red() > c.blue() + 90 ? 1 : 0;
+        }
+      return n;
+    };
+    const int near_stroke = stroke_pixels(near_image), far_stroke = stroke_pixels(far_image);
+    QVERIFY2(near_stroke > 150, qPrintable(QString::number(near_stroke)));
+    QVERIFY2(std::abs(far_stroke - near_stroke) < 0.05 * near_stroke,
+             qPrintable(QString("stroke pixels: %1 far, %2 near").arg(far_stroke).arg(near_stroke)));
+    const auto d = testing::compare_images(far_image, near_image, 48);
+    QVERIFY(d.comparable);
+    if (d.changed_fraction > 0.002) {
+      QDir().mkpath(SKETCH_ACTUAL_DIR);
+      far_image.save(QString(SKETCH_ACTUAL_DIR) + "/georeferenced.png");
+      near_image.save(QString(SKETCH_ACTUAL_DIR) + "/georeferenced_expected.png");
+      QFAIL(qPrintable(QString("the moved scan looks different: %1% of pixels changed")
+                           .arg(d.changed_fraction * 100)));
+    }
+  }
+
   void renderingMatchesTheBaseline() {
     auto w = open_sphere();
     w->strokes_panel().hide();

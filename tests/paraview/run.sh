@@ -46,6 +46,7 @@ run projection pvbatch "${here}/test_projection.py" "${out}"
 xvfb=(xvfb-run -a -n $((200 + RANDOM % 600)) -s "-screen 0 1280x1024x24")
 run camera_from_view "${xvfb[@]}" pvbatch "${here}/test_camera_view.py" "${out}"
 run curve_on_surface pvbatch "${here}/test_curve_on_surface.py" "${out}"
+run georeferenced pvbatch "${here}/test_georeferenced.py" "${out}"
 mpi=(mpiexec -n 2 --oversubscribe -x PYTHONPATH -x SKETCH_PLUGIN)
 [ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
 run mpi_2_ranks "${mpi[@]}" pvbatch "${here}/test_mpi.py" "${out}"

@@ -3,8 +3,10 @@ add_executable(sketch_unit_tests
   bvh_test.cpp
   camera_test.cpp
   mesh_test.cpp
+  obj_file_test.cpp
   off_file_test.cpp
   plane_test.cpp
+  ply_file_test.cpp
   triangle_test.cpp
   wide_bvh_test.cpp
 )

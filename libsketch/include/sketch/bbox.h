@@ -37,6 +37,23 @@ struct BBox {
   float area() const { return 2.0f * half_area(); }
 };
 
+/// A box in world coordinates, in double: scene bounds and georeferenced meshes (BBox is the
+/// BVH's float box in a mesh's own frame).
+struct WorldBounds {
+  Vec3d lower{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+              std::numeric_limits<double>::infinity()};
+  Vec3d upper{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+              -std::numeric_limits<double>::infinity()};
+
+  bool empty() const { return lower.x > upper.x || lower.y > upper.y || lower.z > upper.z; }
+  void grow(const Vec3d& p) {
+    lower = min(lower, p);
+    upper = max(upper, p);
+  }
+  Vec3d center() const { return (lower + upper) * 0.5; }
+  Vec3d diagonal() const { return upper - lower; }
+};
+
 /// A ray prepared for many slab tests: the inverse direction and its sign bits are computed once.
 struct SlabRay {
   Vec3f origin;

@@ -2,18 +2,12 @@
 #pragma once
 
 #include <istream>
-#include <stdexcept>
 #include <string>
 
 #include "sketch/mesh.h"
+#include "sketch/mesh_file_error.h"
 
 namespace sketch {
-
-/// A mesh file that cannot be read: the message names the file, the line and what is wrong.
-class MeshFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// Reads OFF (also COFF/NOFF/STOFF headers, comments, faces of any size, colours after the
 /// face indices ignored). Polygons are fan-triangulated in file order.

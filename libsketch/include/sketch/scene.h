@@ -31,8 +31,10 @@ struct SurfaceFilter {
 };
 
 /// Surfaces are numbered 0, 1, 2, ... in the order they are added, meshes and planes alike.
-/// A mesh's BVH is built once in its own frame; rays are moved into that frame, so changing a
-/// mesh's transform never rebuilds anything.
+/// A mesh's BVH is built once in its own frame (its float positions, relative to its origin);
+/// rays are moved into that frame in double and only then rounded, so changing a mesh's
+/// transform never rebuilds anything and a scan far from the world origin keeps its precision.
+/// A mesh's transform maps the file's coordinates (origin + positions) to the world.
 class Scene {
  public:
   int add_mesh(std::shared_ptr<const TriangleMesh> mesh,
@@ -49,6 +51,9 @@ class Scene {
   const DrawingPlane& plane(int surface) const;
   void set_plane(int surface, const DrawingPlane& plane);
   const AffineTransform& transform(int surface) const { return at(surface).transform; }
+  /// Where a mesh's own frame (its float positions) sits in the world: transform(surface)
+  /// after the translation by the mesh's origin. Renderers place the mesh's actor with it.
+  const AffineTransform& placement(int surface) const { return at(surface).placement; }
   /// Moves a mesh (throws std::invalid_argument for a singular transform or a plane).
   void set_transform(int surface, const AffineTransform& transform);
 
@@ -70,10 +75,16 @@ class Scene {
     SurfaceKind kind;
     std::shared_ptr<const TriangleMesh> mesh;
     std::shared_ptr<const MeshBvh> bvh;
-    AffineTransform transform;
-    AffineTransform inverse;
+    AffineTransform transform;  ///< file coordinates -> world, as the user set it
+    /// The mesh's own frame -> world: transform * translation(mesh->origin), so a recentred
+    /// scan's large offset is applied in double, never in the floats.
+    AffineTransform placement;
+    AffineTransform inverse;  ///< world -> the mesh's own frame
     DrawingPlane plane;
   };
+  static Surface mesh_surface(std::shared_ptr<const TriangleMesh> mesh,
+                              std::shared_ptr<const MeshBvh> bvh,
+                              const AffineTransform& transform);
   const Surface& at(int surface) const;
   /// `ray` in the mesh's own frame, bounded by t_max when finite.
   static Ray local_ray(const Surface& s, const RayD& ray, double t_max);

@@ -27,15 +27,23 @@ int Scene::add_mesh(std::shared_ptr<const TriangleMesh> mesh, std::shared_ptr<co
   if (!mesh || !bvh) throw std::invalid_argument("Scene::add_mesh: no mesh or no BVH");
   if (&bvh->mesh() != mesh.get())
     throw std::invalid_argument("Scene::add_mesh: the BVH was built over another mesh");
-  Surface s{SurfaceKind::mesh, std::move(mesh), std::move(bvh), transform, transform.inverse(), {}};
-  surfaces_.push_back(std::move(s));
+  surfaces_.push_back(mesh_surface(std::move(mesh), std::move(bvh), transform));
   return surface_count() - 1;
+}
+
+Scene::Surface Scene::mesh_surface(std::shared_ptr<const TriangleMesh> mesh,
+                                   std::shared_ptr<const MeshBvh> bvh,
+                                   const AffineTransform& transform) {
+  const AffineTransform placement = transform * AffineTransform::translation(mesh->origin);
+  const AffineTransform inverse = placement.inverse();  // throws for a singular transform
+  return Surface{SurfaceKind::mesh, std::move(mesh), std::move(bvh), transform, placement,
+                 inverse, {}};
 }
 
 int Scene::add_plane(const DrawingPlane& plane) {
   if (!is_finite(plane.normal) || !is_finite(plane.point) || dot(plane.normal, plane.normal) == 0)
     throw std::invalid_argument("Scene::add_plane: the plane needs a finite point and normal");
-  Surface s{SurfaceKind::plane, nullptr, nullptr, {}, {}, plane};
+  Surface s{SurfaceKind::plane, nullptr, nullptr, {}, {}, {}, plane};
   surfaces_.push_back(std::move(s));
   return surface_count() - 1;
 }
@@ -67,10 +75,8 @@ void Scene::set_plane(int surface, const DrawingPlane& plane) {
 
 void Scene::set_transform(int surface, const AffineTransform& transform) {
   (void)mesh(surface);
-  const AffineTransform inverse = transform.inverse();  // throws before changing anything
   Surface& s = surfaces_[static_cast<std::size_t>(surface)];
-  s.transform = transform;
-  s.inverse = inverse;
+  s = mesh_surface(s.mesh, s.bvh, transform);  // throws before changing anything
 }
 
 SurfaceHit Scene::mesh_point(int index, const Surface& s, std::uint32_t triangle, double b1,
@@ -83,8 +89,8 @@ SurfaceHit Scene::mesh_point(int index, const Surface& s, std::uint32_t triangle
   h.triangle = triangle;
   h.b1 = b1;
   h.b2 = b2;
-  h.point = s.transform.apply_point(v0 * (1 - b1 - b2) + v1 * b1 + v2 * b2);
-  const Vec3d n = s.transform.apply_normal(cross(v1 - v0, v2 - v0));
+  h.point = s.placement.apply_point(v0 * (1 - b1 - b2) + v1 * b1 + v2 * b2);
+  const Vec3d n = s.placement.apply_normal(cross(v1 - v0, v2 - v0));
   const double len = length(n);
   h.normal = len > 0 ? n / len : Vec3d{0, 0, 0};
   return h;

@@ -1,7 +1,10 @@
 # sketch3d-cli project / fit / export as a user runs them, and the VTP export read back by VTK.
-add_executable(sketch_cli_strokes_tests strokes_cli_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/../cli_runner.cpp)
+add_executable(sketch_cli_strokes_tests strokes_cli_test.cpp georeferenced_test.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/../cli_runner.cpp)
 target_include_directories(sketch_cli_strokes_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(sketch_cli_strokes_tests PRIVATE sketch::sketch GTest::gtest_main)
+find_package(nlohmann_json 3 REQUIRED)  # to read the .mrk.json export back
+target_link_libraries(sketch_cli_strokes_tests PRIVATE sketch::sketch nlohmann_json::nlohmann_json
+  GTest::gtest_main)
 target_compile_definitions(sketch_cli_strokes_tests PRIVATE
   SKETCH_CLI="$<TARGET_FILE:sketch3d-cli>"
   SKETCH_STROKES_DATA="${CMAKE_SOURCE_DIR}/tests/data/strokes"

@@ -93,5 +93,45 @@ TEST(Scene, MovingAMeshMovesItsHitsWithoutRebuilding) {
   EXPECT_EQ(scene.transform(m), t);  // unchanged by the failed call
 }
 
+TEST(Scene, ARecentredScanFarFromTheWorldOriginIsHitExactly) {
+  // A tilted 20 x 20 grid at UTM-like coordinates, given in double world coordinates.
+  const Vec3d offset{512345.678, 4012345.321, 123.456};
+  const auto grid = grid_mesh(20, 10);
+  std::vector<Vec3d> world(grid->positions.size());
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    const Vec3d p(grid->positions[i]);
+    world[i] = offset + Vec3d{p.x, p.y, 0.3 * p.x + 0.1 * p.y};
+  }
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->triangles = grid->triangles;
+  set_world_positions(*mesh, world);
+  ASSERT_GT(length(mesh->origin), 1e6);  // recentred
+  Scene scene;
+  scene.add_mesh(mesh);
+  EXPECT_EQ(scene.placement(0), AffineTransform::translation(mesh->origin));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-9.5, 9.5);
+  for (int i = 0; i < 500; ++i) {
+    // The exact point on the plane z = 0.3 x + 0.1 y (relative to the offset).
+    const double x = u(rng), y = u(rng);
+    const Vec3d target = offset + Vec3d{x, y, 0.3 * x + 0.1 * y};
+    const Vec3d eye = target + Vec3d{2.5, -1.5, 30};
+    const auto hit = scene.intersect({eye, target - eye});
+    ASSERT_TRUE(hit) << i;
+    // Floats in world coordinates would be a quarter unit off here; floats relative to the
+    // origin keep the grid's own precision.
+    EXPECT_LT(length(hit->point - target), 1e-5) << i;
+    EXPECT_NEAR(hit->t, 1.0, 1e-6) << i;
+    const auto again = scene.reattach(*hit);
+    ASSERT_TRUE(again);
+    EXPECT_EQ(again->point, hit->point);
+  }
+  // Moving the scan composes with its origin: a translation back to the world origin.
+  scene.set_transform(0, AffineTransform::translation(-offset));
+  const auto hit = scene.intersect({{1, 2, 50}, {0, 0, -1}});
+  ASSERT_TRUE(hit);
+  EXPECT_NEAR(hit->point.z, 0.3 * 1 + 0.1 * 2, 1e-5);
+}
+
 }  // namespace
 }  // namespace sketch

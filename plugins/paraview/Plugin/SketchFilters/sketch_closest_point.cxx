@@ -79,9 +79,17 @@ constexpr double kSlack = 1 + 1e-9;
 
 }  // namespace
 
-std::optional<NearestPoint> nearest_point(const sketch::MeshBvh& bvh, const Vec3d& p) {
+/// The answer in world coordinates, for a search made in the mesh's own frame.
+std::optional<NearestPoint> to_world(std::optional<NearestPoint> r, const Vec3d& origin) {
+  if (r) r->point += origin;
+  return r;
+}
+
+std::optional<NearestPoint> nearest_point(const sketch::MeshBvh& bvh, const Vec3d& world) {
   const sketch::Bvh& tree = bvh.bvh();
   const sketch::TriangleMesh& mesh = bvh.mesh();
+  // Searched in the mesh's own frame (a georeferenced scan's origin taken off in double).
+  const Vec3d p = world - mesh.origin;
   std::optional<NearestPoint> best;
   if (tree.empty()) return best;
   struct Entry {
@@ -114,18 +122,19 @@ std::optional<NearestPoint> nearest_point(const sketch::MeshBvh& bvh, const Vec3
       stack.push_back(right);
     }
   }
-  return best;
+  return to_world(best, mesh.origin);
 }
 
 std::optional<NearestPoint> nearest_point_brute_force(const sketch::TriangleMesh& mesh,
-                                                      const Vec3d& p) {
+                                                      const Vec3d& world) {
+  const Vec3d p = world - mesh.origin;
   std::optional<NearestPoint> best;
   for (std::size_t k = 0; k < mesh.triangle_count(); ++k) {
     if (!sketch::triangle_usable(mesh, k)) continue;
     const NearestPoint r = on_triangle(mesh, static_cast<std::uint32_t>(k), p);
     if (better(r, best)) best = r;
   }
-  return best;
+  return to_world(best, mesh.origin);
 }
 
 }  // namespace sketchpv

@@ -39,14 +39,14 @@ int first_rank_with(vtkMultiProcessController* controller, bool has) {
 SurfacePiece gather_triangles(vtkMultiProcessController* controller, const SurfacePiece& local,
                               const std::vector<std::uint32_t>& chosen) {
   // Each triangle travels as 10 doubles: its global id (exact below 2^53) and its three
-  // vertices in order (floats, exact as doubles).
+  // vertices in order, in world coordinates (each rank's piece has its own origin).
   constexpr int kWidth = 10;
   std::vector<double> send;
   send.reserve(chosen.size() * kWidth);
   for (const std::uint32_t k : chosen) {
     send.push_back(static_cast<double>(local.global_ids[k]));
     for (const std::uint32_t v : local.mesh->triangles[k]) {
-      const sketch::Vec3f& p = local.mesh->positions[v];
+      const sketch::Vec3d p = local.mesh->world_position(v);
       send.insert(send.end(), {p.x, p.y, p.z});
     }
   }
@@ -65,22 +65,24 @@ SurfacePiece gather_triangles(vtkMultiProcessController* controller, const Surfa
     controller->AllGatherV(send.data(), all.data(), length, lengths.data(), offsets.data());
   }
   // Sorted by global id, each triangle once (a triangle several ranks hold is the same one).
-  std::map<std::int64_t, std::array<sketch::Vec3f, 3>> triangles;
+  std::map<std::int64_t, std::array<sketch::Vec3d, 3>> triangles;
   for (std::size_t i = 0; i + kWidth <= all.size(); i += kWidth) {
-    std::array<sketch::Vec3f, 3> v;
+    std::array<sketch::Vec3d, 3> v;
     for (int j = 0; j < 3; ++j)
-      v[static_cast<std::size_t>(j)] = {static_cast<float>(all[i + 1 + 3 * j]),
-                                        static_cast<float>(all[i + 2 + 3 * j]),
-                                        static_cast<float>(all[i + 3 + 3 * j])};
+      v[static_cast<std::size_t>(j)] = {all[i + 1 + 3 * j], all[i + 2 + 3 * j],
+                                        all[i + 3 + 3 * j]};
     triangles.emplace(static_cast<std::int64_t>(all[i]), v);
   }
   SurfacePiece out;
+  std::vector<sketch::Vec3d> world;
+  world.reserve(3 * triangles.size());
   for (const auto& [id, v] : triangles) {
-    const auto base = static_cast<std::uint32_t>(out.mesh->positions.size());
-    out.mesh->positions.insert(out.mesh->positions.end(), v.begin(), v.end());
+    const auto base = static_cast<std::uint32_t>(world.size());
+    world.insert(world.end(), v.begin(), v.end());
     out.mesh->triangles.push_back({base, base + 1, base + 2});
     out.global_ids.push_back(id);
   }
+  sketch::set_world_positions(*out.mesh, world);
   return out;
 }
 

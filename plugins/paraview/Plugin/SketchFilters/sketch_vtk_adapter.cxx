@@ -75,12 +75,14 @@ SurfacePiece surface_piece(vtkDataObject* input, std::int64_t offset, bool* has_
   if (!poly || !poly->GetPoints()) return piece;
   sketch::TriangleMesh& mesh = *piece.mesh;
   vtkPoints* points = poly->GetPoints();
-  mesh.positions.resize(static_cast<std::size_t>(points->GetNumberOfPoints()));
+  // Read in double and recentred, so a georeferenced dataset keeps its precision.
+  std::vector<sketch::Vec3d> world(static_cast<std::size_t>(points->GetNumberOfPoints()));
   for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {
     double p[3];
     points->GetPoint(i, p);
-    mesh.positions[static_cast<std::size_t>(i)] = sketch::Vec3f(sketch::Vec3d{p[0], p[1], p[2]});
+    world[static_cast<std::size_t>(i)] = {p[0], p[1], p[2]};
   }
+  sketch::set_world_positions(mesh, world);
   vtkDataArray* first = poly->GetCellData()->GetArray(kFirstTriangleArray);
   if (has_global_ids) *has_global_ids = first != nullptr;
   // vtkPolyData numbers its cells verts, lines, polys, strips.

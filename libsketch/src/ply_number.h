@@ -1,0 +1,213 @@
+// Internal to the PLY reader: the scalar types a PLY file may declare, decoding them from raw
+// bytes in either byte order, and parsing them from ASCII tokens.
+#pragma once
+
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cstdint>
+#include <cstring>
+#include <optional>
+#include <string_view>
+#include <system_error>
+#include <type_traits>
+
+namespace sketch::ply {
+
+enum class Type : std::uint8_t {
+  kInt8,
+  kUint8,
+  kInt16,
+  kUint16,
+  kInt32,
+  kUint32,
+  kFloat32,
+  kFloat64
+};
+
+/// The type named `name` in a property line: char uchar short ushort int uint float double or
+/// their aliases int8 uint8 int16 uint16 int32 uint32 float32 float64.
+inline std::optional<Type> parse_type(std::string_view name) {
+  struct Entry {
+    std::string_view name;
+    Type type;
+  };
+  static constexpr Entry kNames[] = {
+      {"char", Type::kInt8},      {"int8", Type::kInt8},       {"uchar", Type::kUint8},
+      {"uint8", Type::kUint8},    {"short", Type::kInt16},     {"int16", Type::kInt16},
+      {"ushort", Type::kUint16},  {"uint16", Type::kUint16},   {"int", Type::kInt32},
+      {"int32", Type::kInt32},    {"uint", Type::kUint32},     {"uint32", Type::kUint32},
+      {"float", Type::kFloat32},  {"float32", Type::kFloat32}, {"double", Type::kFloat64},
+      {"float64", Type::kFloat64}};
+  for (const Entry& e : kNames)
+    if (e.name == name) return e.type;
+  return std::nullopt;
+}
+
+inline const char* type_name(Type t) {
+  switch (t) {
+    case Type::kInt8:
+      return "char";
+    case Type::kUint8:
+      return "uchar";
+    case Type::kInt16:
+      return "short";
+    case Type::kUint16:
+      return "ushort";
+    case Type::kInt32:
+      return "int";
+    case Type::kUint32:
+      return "uint";
+    case Type::kFloat32:
+      return "float";
+    case Type::kFloat64:
+      return "double";
+  }
+  return "?";
+}
+
+inline constexpr std::size_t size_of(Type t) {
+  switch (t) {
+    case Type::kInt8:
+    case Type::kUint8:
+      return 1;
+    case Type::kInt16:
+    case Type::kUint16:
+      return 2;
+    case Type::kInt32:
+    case Type::kUint32:
+    case Type::kFloat32:
+      return 4;
+    case Type::kFloat64:
+      return 8;
+  }
+  return 1;
+}
+
+inline constexpr bool is_integer(Type t) {
+  return t != Type::kFloat32 && t != Type::kFloat64;
+}
+inline constexpr bool is_signed(Type t) {
+  return t == Type::kInt8 || t == Type::kInt16 || t == Type::kInt32;
+}
+
+// ---- Binary decoding: memcpy out of the buffer (no alignment assumed), then swap if the file's
+// byte order is not the machine's.
+
+inline constexpr std::uint16_t byte_swap(std::uint16_t v) {
+  return static_cast<std::uint16_t>((v >> 8) | (v << 8));
+}
+inline constexpr std::uint32_t byte_swap(std::uint32_t v) {
+  return (v >> 24) | ((v >> 8) & 0xff00u) | ((v << 8) & 0xff0000u) | (v << 24);
+}
+inline constexpr std::uint64_t byte_swap(std::uint64_t v) {
+  return (std::uint64_t{byte_swap(static_cast<std::uint32_t>(v))} << 32) |
+         byte_swap(static_cast<std::uint32_t>(v >> 32));
+}
+
+template <std::size_t N>
+using UintOfSize = std::conditional_t<
+    N == 1, std::uint8_t,
+    std::conditional_t<N == 2, std::uint16_t,
+                       std::conditional_t<N == 4, std::uint32_t, std::uint64_t>>>;
+
+/// The T stored at p; Swap reverses its bytes first.
+template <typename T, bool Swap>
+inline T load(const char* p) {
+  using U = UintOfSize<sizeof(T)>;
+  U u;
+  std::memcpy(&u, p, sizeof u);
+  if constexpr (Swap && sizeof(T) > 1) u = byte_swap(u);
+  return std::bit_cast<T>(u);
+}
+
+/// Any PLY scalar at p, as a double (exact for every type but float64, which is itself).
+template <bool Swap>
+inline double load_double(Type t, const char* p) {
+  switch (t) {
+    case Type::kInt8:
+      return load<std::int8_t, Swap>(p);
+    case Type::kUint8:
+      return load<std::uint8_t, Swap>(p);
+    case Type::kInt16:
+      return load<std::int16_t, Swap>(p);
+    case Type::kUint16:
+      return load<std::uint16_t, Swap>(p);
+    case Type::kInt32:
+      return load<std::int32_t, Swap>(p);
+    case Type::kUint32:
+      return load<std::uint32_t, Swap>(p);
+    case Type::kFloat32:
+      return load<float, Swap>(p);
+    case Type::kFloat64:
+      return load<double, Swap>(p);
+  }
+  return 0;
+}
+
+/// An integer PLY scalar at p (t must be an integer type; float types give 0).
+template <bool Swap>
+inline std::int64_t load_integer(Type t, const char* p) {
+  switch (t) {
+    case Type::kInt8:
+      return load<std::int8_t, Swap>(p);
+    case Type::kUint8:
+      return load<std::uint8_t, Swap>(p);
+    case Type::kInt16:
+      return load<std::int16_t, Swap>(p);
+    case Type::kUint16:
+      return load<std::uint16_t, Swap>(p);
+    case Type::kInt32:
+      return load<std::int32_t, Swap>(p);
+    case Type::kUint32:
+      return load<std::uint32_t, Swap>(p);
+    case Type::kFloat32:
+    case Type::kFloat64:
+      break;
+  }
+  return 0;
+}
+
+// ---- ASCII tokens: the whole token must be the number (std::from_chars, so "nan" and "inf"
+// are numbers too); one leading '+' is allowed. Returns std::errc() on success,
+// std::errc::result_out_of_range for a number too large for T, std::errc::invalid_argument
+// otherwise.
+
+template <typename T>
+inline std::errc parse_token(std::string_view s, T& value) {
+  if (s.size() > 1 && s[0] == '+' && s[1] != '-') s.remove_prefix(1);
+  const char* end = s.data() + s.size();
+  const auto [p, ec] = std::from_chars(s.data(), end, value);
+  if (p != end) return std::errc::invalid_argument;
+  return ec;
+}
+
+/// parse_token for a double, except that a number too small for a double reads as (signed)
+/// zero, as strtod would give: only numbers too large are std::errc::result_out_of_range.
+inline std::errc parse_double(std::string_view s, double& value) {
+  const std::errc ec = parse_token(s, value);
+  if (ec != std::errc::result_out_of_range) return ec;
+  // The token is a well-formed decimal number: find the power of ten of its first nonzero
+  // digit, then add the exponent.
+  const bool negative = !s.empty() && s[0] == '-';
+  const std::size_t e = std::min(s.find_first_of("eE"), s.size());
+  const std::string_view mantissa = s.substr(0, e);
+  const std::size_t point = std::min(mantissa.find('.'), mantissa.size());
+  const std::size_t first = mantissa.find_first_of("123456789");
+  if (first == std::string_view::npos) return ec;  // cannot happen: zero is in range
+  long long power = first < point ? static_cast<long long>(point - first) - 1
+                                  : static_cast<long long>(point) - static_cast<long long>(first);
+  if (e < s.size()) {
+    std::string_view exponent = s.substr(e + 1);
+    if (!exponent.empty() && exponent[0] == '+') exponent.remove_prefix(1);
+    long long x = 0;
+    const auto [p, xec] = std::from_chars(exponent.data(), exponent.data() + exponent.size(), x);
+    if (xec == std::errc::result_out_of_range) x = exponent[0] == '-' ? -(1LL << 62) : 1LL << 62;
+    power = x < 0 ? std::max(power + x, -(1LL << 62)) : std::min(power + x, 1LL << 62);
+  }
+  if (power >= 0) return ec;
+  value = negative ? -0.0 : 0.0;
+  return std::errc();
+}
+
+}  // namespace sketch::ply
