@@ -52,6 +52,9 @@ add_library(sketch_gui STATIC
   gui/main_window.cpp
   gui/plane_gizmo.cpp
   gui/plane_panel.cpp
+  gui/recovery_document_lock.cpp
+  gui/recovery_files.cpp
+  gui/recovery_prompt.cpp
   gui/replay.cpp
   gui/scan_jobs.cpp
   gui/scan_loading.cpp

@@ -1,17 +1,20 @@
 #include "document_files.h"
 
-#include <QDir>
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
 #include <QMessageBox>
 #include <QSettings>
-#include <QStandardPaths>
 #include <QWidget>
 
+#include <cstdio>
 #include <filesystem>
 
 #include "document_commands.h"
+#include "recovery_document_lock.h"
+#include "recovery_files.h"
+#include "recovery_prompt.h"
 #include "scan_jobs.h"
 #include "session.h"
 #include "sketch/content_hash.h"
@@ -21,7 +24,6 @@ namespace sketch::gui {
 namespace {
 
 constexpr int kMaxRecent = 8;
-constexpr int kAutosaveMs = 60'000;
 
 DocumentPlane default_plane(const WorldBounds& bounds) {
   DocumentPlane p;
@@ -30,33 +32,75 @@ DocumentPlane default_plane(const WorldBounds& bounds) {
   return p;
 }
 
-DocumentMesh document_mesh(const QString& path) {
-  DocumentMesh m;
-  m.path = std::filesystem::absolute(path.toStdString());
-  try {
-    m.hash = file_content_hash(m.path);
-  } catch (const std::exception&) {
-    m.hash.clear();
-  }
-  return m;
+bool no_dialogs() {
+  return qEnvironmentVariableIsSet("SKETCH3D_NO_DIALOGS");
 }
 
 }  // namespace
 
+DocumentMesh DocumentFiles::document_mesh(const QString& path) {
+  DocumentMesh m;
+  m.path = std::filesystem::absolute(path.toStdString());
+  try {
+    m.hash = file_content_hash(m.path);
+  } catch (const std::exception& e) {
+    m.hash.clear();
+    emit message(tr("%1; the document will not notice if this mesh changes").arg(e.what()));
+  }
+  return m;
+}
+
 DocumentFiles::DocumentFiles(Session& session, ScanJobs& jobs, QWidget* window)
     : QObject(window), session_(session), jobs_(jobs), window_(window) {
-  autosave_timer_.setInterval(kAutosaveMs);
+  slot_ = RecoverySlot::create(recovery_folder());
+  if (!slot_->locked())
+    qWarning("sketch3d: autosave is off: cannot lock a recovery file in %s",
+             qPrintable(recovery_folder()));
+  connect(session_.undo_stack(), &QUndoStack::indexChanged, this,
+          [this] { changed_since_autosave_ = true; });
+  autosave_timer_.setInterval(autosave_interval_ms());
   connect(&autosave_timer_, &QTimer::timeout, this, &DocumentFiles::autosave);
   autosave_timer_.start();
+  connect(qApp, &QCoreApplication::aboutToQuit, this, &DocumentFiles::keep_restored_work);
+}
+
+// The session may already be gone here (it is the window's member): only our own state is used.
+// A restore that never finished leaves its orphan as it was (restoring_ just unlocks).
+DocumentFiles::~DocumentFiles() {
+  if (!keep_slot_) slot_->remove();
 }
 
 void DocumentFiles::error(const QString& title, const QString& text) {
   emit message(text);
-  if (qEnvironmentVariableIsSet("SKETCH3D_NO_DIALOGS")) {
+  if (scripted_ || no_dialogs()) {
     qWarning("%s: %s", qPrintable(title), qPrintable(text));
     return;
   }
   QMessageBox::warning(window_, title, text);
+}
+
+QString DocumentFiles::take_document_path(const QString& path) {
+  if (path.isEmpty()) {
+    lock_.reset();
+    slot_->set_document({});
+    return {};
+  }
+  if (!lock_ || lock_->key() != document_key(path)) {
+    auto lock = std::make_unique<DocumentLock>(path);
+    if (lock->state() == DocumentLock::State::open_elsewhere) {
+      const qint64 pid = lock->owner_pid();
+      error(tr("Document already open"),
+            tr("%1 is already open in another sketch3d window%2. It is opened here as an untitled "
+               "copy: Save asks for a new name, so neither window overwrites the other's work.")
+                .arg(path, pid > 0 ? tr(" (process %1)").arg(pid) : QString()));
+      lock_.reset();
+      slot_->set_document({});
+      return {};
+    }
+    lock_ = std::move(lock);  // or unavailable: then nothing can tell, and the path is kept
+  }
+  slot_->set_document(path);
+  return path;
 }
 
 void DocumentFiles::new_document(const QStringList& meshes, const QString& path, bool with_plane) {
@@ -67,7 +111,9 @@ void DocumentFiles::new_document(const QStringList& meshes, const QString& path,
     for (int i = 0; i < static_cast<int>(r.scans.size()); ++i)
       doc.meshes.push_back(document_mesh(meshes[i]));
     std::vector<LoadedScan> scans = std::move(r.scans);
-    session_.reset(std::move(doc), std::move(scans), path);
+    slot_->clear();  // the previous document's changes were saved or given up
+    restored_ = false;
+    session_.reset(std::move(doc), std::move(scans), take_document_path(path));
     if (with_plane) {
       std::vector<DocumentPlane> planes{default_plane(session_.bounds())};
       session_.set_planes(planes);
@@ -78,11 +124,26 @@ void DocumentFiles::new_document(const QStringList& meshes, const QString& path,
 
 void DocumentFiles::open(const QString& path, const QStringList& extra_meshes,
                          const QString& save_path) {
+  open_document(path, extra_meshes, save_path, false);
+}
+
+void DocumentFiles::open_document(const QString& path, const QStringList& extra_meshes,
+                                  const QString& save_path, bool restoring) {
+  // A restore that fails leaves the orphan where it is, for the next start.
+  auto give_up_restore = [this, restoring] {
+    if (!restoring || !restoring_) return;
+    std::fprintf(stderr, "sketch3d: could not restore %s; it is kept at %s\n",
+                 qPrintable(recovery_description(*restoring_)),
+                 qPrintable(restoring_->autosave_path()));
+    restoring_.reset();
+    emit recovery_failed();
+  };
   Document doc;
   try {
     doc = load_document(path.toStdString());
   } catch (const std::exception& e) {
     error(tr("Cannot open document"), QString::fromStdString(e.what()));
+    give_up_restore();
     return;
   }
   for (const std::string& w : check_mesh_files(doc))
@@ -95,17 +156,82 @@ void DocumentFiles::open(const QString& path, const QStringList& extra_meshes,
     meshes << m;
   }
   auto shared = std::make_shared<Document>(std::move(doc));
-  const QString target = save_path.isEmpty() ? path : save_path;
-  jobs_.load(meshes, [this, shared, path, target](ScanJobResult r) {
-    if (r.cancelled) return;  // the open document stays as it was
+  const QString target = restoring || !save_path.isEmpty() ? save_path : path;
+  jobs_.load(meshes, [this, shared, path, target, restoring, give_up_restore](ScanJobResult r) {
+    if (r.cancelled) return give_up_restore();  // the open document stays as it was
     if (!r.error.isEmpty()) {
       error(tr("Cannot open document"), tr("%1: %2").arg(path, r.error));
-      return;
+      return give_up_restore();
     }
-    session_.reset(std::move(*shared), std::move(r.scans), target);
-    if (!target.isEmpty()) remember(target);
+    if (restoring && restoring_) {
+      slot_->remove();  // this window adopts the orphan's slot, autosave and all
+      slot_ = std::move(restoring_);
+    } else {
+      slot_->clear();  // the previous document's changes were saved or given up
+    }
+    const QString saved_at = take_document_path(target);
+    session_.reset(std::move(*shared), std::move(r.scans), saved_at);
+    restored_ = restoring;
+    if (restoring) {
+      session_.undo_stack()->resetClean();  // restored work is unsaved until saved
+      changed_since_autosave_ = false;      // the autosave is this very document
+      const QString text = tr("Restored %1").arg(recovery_description(*slot_));
+      emit message(text);
+      std::fprintf(stderr, "sketch3d: %s (kept at %s until saved)\n", qPrintable(text),
+                   qPrintable(slot_->autosave_path()));
+    }
+    if (!saved_at.isEmpty()) remember(saved_at);
     emit opened();
   });
+}
+
+void DocumentFiles::restore(std::unique_ptr<RecoverySlot> orphan) {
+  const QString autosave = orphan->autosave_path(), document = orphan->document();
+  restoring_ = std::move(orphan);
+  open_document(autosave, {}, document, true);
+}
+
+bool DocumentFiles::offer_recovery(const QString& document, RecoveryMode mode) {
+  const QString key = document.isEmpty() ? QString() : document_key(document);
+  const bool scripted = scripted_ || no_dialogs();
+  if (mode == RecoveryMode::ask && scripted) mode = RecoveryMode::report;
+  bool restoring = false;
+  int kept = 0;
+  for (std::unique_ptr<RecoverySlot>& orphan : claim_orphans(recovery_folder())) {
+    const bool wanted =
+        key.isEmpty() || (!orphan->document().isEmpty() && document_key(orphan->document()) == key);
+    QString kept_because;
+    if (restoring) {
+      kept_because = tr("one sketch is restored at a time");
+    } else if (!wanted) {
+      kept_because = tr("it is offered when sketch3d starts without a document");
+    } else if (mode == RecoveryMode::report) {
+      kept_because = scripted ? tr("not offered in a scripted run")
+                              : tr("not offered when sketch3d starts with meshes only");
+    } else {
+      const RecoveryChoice choice =
+          mode == RecoveryMode::restore ? RecoveryChoice::restore : ask_recovery(window_, *orphan);
+      if (choice == RecoveryChoice::restore) {
+        restoring = true;
+        restore(std::move(orphan));
+        continue;
+      }
+      if (choice == RecoveryChoice::discard) {
+        orphan->remove();
+        continue;
+      }
+      kept_because = tr("kept for later");
+    }
+    ++kept;
+    std::fprintf(stderr,
+                 "sketch3d: a recovery file from a crashed session is kept at %s (%s); %s\n",
+                 qPrintable(orphan->autosave_path()), qPrintable(recovery_description(*orphan)),
+                 qPrintable(kept_because));
+  }
+  if (kept > 0)
+    emit message(tr("%n autosaved sketch(es) from crashed sessions kept in %1", nullptr, kept)
+                     .arg(recovery_folder()));
+  return restoring;
 }
 
 void DocumentFiles::add_mesh(const QString& path) {
@@ -137,17 +263,33 @@ bool DocumentFiles::save() {
 }
 
 bool DocumentFiles::save_as() {
-  QString path = QFileDialog::getSaveFileName(window_, tr("Save sketch"), session_.path(),
-                                              tr("sketch3d documents (*.sketch.json)"));
-  if (path.isEmpty()) return false;
+  const QString path = QFileDialog::getSaveFileName(window_, tr("Save sketch"), session_.path(),
+                                                    tr("sketch3d documents (*.sketch.json)"));
+  return !path.isEmpty() && save_to(path);
+}
+
+bool DocumentFiles::save_to(QString path) {
   if (!path.endsWith(".sketch.json")) path += ".sketch.json";
+  std::unique_ptr<DocumentLock> lock;
+  if (!lock_ || lock_->key() != document_key(path)) {
+    lock = std::make_unique<DocumentLock>(path);
+    if (lock->state() == DocumentLock::State::open_elsewhere) {
+      error(tr("Cannot save"),
+            tr("%1 is open in another sketch3d window; save under another name.").arg(path));
+      return false;
+    }
+  }
   try {
     session_.save(path);
   } catch (const std::exception& e) {
     error(tr("Cannot save"), QString::fromStdString(e.what()));
     return false;
   }
+  if (lock) lock_ = std::move(lock);
+  slot_->set_document(path);
   remember(path);
+  remove_recovery();
+  emit message(tr("Saved %1").arg(path));
   return true;
 }
 
@@ -183,7 +325,7 @@ void DocumentFiles::open_mesh_dialog() {
 
 bool DocumentFiles::may_close() {
   if (!session_.modified()) return true;
-  if (qEnvironmentVariableIsSet("SKETCH3D_NO_DIALOGS")) return true;
+  if (no_dialogs()) return true;
   const auto answer = QMessageBox::question(
       window_, tr("Unsaved changes"), tr("Save the changes to this sketch first?"),
       QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
@@ -216,43 +358,39 @@ void DocumentFiles::fill_recent_menu(QMenu* menu) {
   menu->setEnabled(!recent.isEmpty());
 }
 
-QString DocumentFiles::recovery_path() {
-  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
-  QDir().mkpath(dir);
-  return dir + "/recovery.sketch.json";
+QString DocumentFiles::recovery_path() const {
+  return slot_->autosave_path();
 }
 
 void DocumentFiles::autosave() {
-  if (!session_.modified()) return;
+  if (!slot_->locked()) return;
+  if (!session_.modified()) {
+    slot_->clear();  // back to what is on disk (undone, or saved elsewhere)
+    return;
+  }
+  if (!changed_since_autosave_ && slot_->has_autosave()) return;
   try {
-    save_document(session_.document(), recovery_path().toStdString());
-    QSettings().setValue("recovery_of", session_.path());
+    slot_->write(session_.document());
+    changed_since_autosave_ = false;
   } catch (const std::exception& e) {
     emit message(tr("Autosave failed: %1").arg(e.what()));
   }
 }
 
 void DocumentFiles::remove_recovery() {
-  QFile::remove(recovery_path());
-  QSettings().remove("recovery_of");
+  slot_->clear();
+  restored_ = false;
+  changed_since_autosave_ = false;
 }
 
-bool DocumentFiles::offer_recovery() {
-  const QString path = recovery_path();
-  if (!QFileInfo::exists(path)) return false;
-  if (qEnvironmentVariableIsSet("SKETCH3D_NO_DIALOGS")) return false;
-  const QString original = QSettings().value("recovery_of").toString();
-  const auto answer =
-      QMessageBox::question(window_, tr("Recover sketch"),
-                            tr("sketch3d did not close normally. Restore the autosaved sketch%1?")
-                                .arg(original.isEmpty() ? QString() : tr(" of %1").arg(original)),
-                            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-  if (answer != QMessageBox::Yes) {
-    remove_recovery();
-    return false;
-  }
-  open(path, {}, original);
-  return true;
+void DocumentFiles::keep_restored_work() {
+  if (!restored_ || !slot_->locked()) return;
+  changed_since_autosave_ = true;  // whatever the scripted run did to it is kept too
+  autosave();
+  keep_slot_ = true;
+  std::fprintf(stderr,
+               "sketch3d: the restored sketch was not saved; it stays at %s for the next start\n",
+               qPrintable(slot_->autosave_path()));
 }
 
 }  // namespace sketch::gui

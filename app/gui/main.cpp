@@ -6,8 +6,14 @@
 //                         then log the per-sample latency
 //   --replay-hid IN.hid   play a pen-tablet recording into the view as if drawn, at the
 //                         recorded pace (--replay-fast: as fast as possible)
+//   --save OUT.sketch.json  save the document to OUT once loaded (after the replays)
 //   --screenshot OUT.png  save the view once loaded (after --replay/--replay-hid)
 //   --quit                quit after the above
+//   --recover             restore the newest autosave a crashed session left (of the document
+//                         given, else of any) without asking
+// Runs with --quit, --screenshot, --save, --replay or --replay-hid are scripted: they never
+// wait on a dialog (recovery files are only reported on stderr, errors go there too).
+// SKETCH3D_AUTOSAVE_MS sets the autosave interval (else the setting autosave/interval_ms).
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
 #include <QCommandLineParser>
@@ -54,36 +60,55 @@ int main(int argc, char** argv) {
                                 "IN.hid");
   QCommandLineOption replay_fast("replay-fast", "Play --replay-hid as fast as possible.");
   QCommandLineOption shot("screenshot", "Save a PNG of the view once loaded.", "OUT.png");
-  QCommandLineOption quit("quit", "Quit after --replay/--screenshot.");
-  parser.addOptions({mesh, replay, replay_hid, replay_fast, shot, quit});
+  QCommandLineOption save("save", "Save the document to OUT once loaded (after the replays).",
+                          "OUT.sketch.json");
+  QCommandLineOption quit("quit", "Quit after --replay/--save/--screenshot.");
+  QCommandLineOption recover("recover",
+                             "Restore the newest autosave left by a crashed session (of the "
+                             "document given, else of any) without asking.");
+  parser.addOptions({mesh, replay, replay_hid, replay_fast, save, shot, quit, recover});
   parser.addPositionalArgument("document", "A .sketch.json document (created if missing).");
   parser.process(app);
 
+  const bool scripted = parser.isSet(replay) || parser.isSet(replay_hid) || parser.isSet(shot) ||
+                        parser.isSet(save) || parser.isSet(quit);
   sketch::gui::MainWindow window;
+  window.files().set_scripted(scripted);
   window.show();
   const QStringList meshes = parser.values(mesh);
   const QStringList docs = parser.positionalArguments();
-  bool recovered = false;
-  if (docs.isEmpty() && meshes.isEmpty()) recovered = window.files().offer_recovery();
-  if (recovered) {
-  } else if (!docs.isEmpty() && QFileInfo::exists(docs[0])) {
-    window.files().open(docs[0], meshes);
-  } else if (!docs.isEmpty() || !meshes.isEmpty()) {
-    window.files().new_document(meshes, docs.value(0), meshes.isEmpty());
-  } else {
-    const QString sample = sample_scan();
-    if (sample.isEmpty()) std::fprintf(stderr, "sketch3d: the bundled sample scan was not found\n");
-    window.files().new_document(sample.isEmpty() ? QStringList{} : QStringList{sample}, {}, true);
-  }
+  auto open_asked = [&window, meshes, docs] {
+    if (!docs.isEmpty() && QFileInfo::exists(docs[0])) {
+      window.files().open(docs[0], meshes);
+    } else if (!docs.isEmpty() || !meshes.isEmpty()) {
+      window.files().new_document(meshes, docs.value(0), meshes.isEmpty());
+    } else {
+      const QString sample = sample_scan();
+      if (sample.isEmpty())
+        std::fprintf(stderr, "sketch3d: the bundled sample scan was not found\n");
+      window.files().new_document(sample.isEmpty() ? QStringList{} : QStringList{sample}, {}, true);
+    }
+  };
+  // Recovery first: a restored autosave takes the place of what was asked for.
+  using Mode = sketch::gui::DocumentFiles::RecoveryMode;
+  const Mode mode = parser.isSet(recover)                 ? Mode::restore
+                    : docs.isEmpty() && !meshes.isEmpty() ? Mode::report
+                                                          : Mode::ask;
+  QObject::connect(&window.files(), &sketch::gui::DocumentFiles::recovery_failed, &window,
+                   open_asked, Qt::QueuedConnection);
+  if (!window.files().offer_recovery(docs.value(0), mode)) open_asked();
 
-  if (parser.isSet(replay) || parser.isSet(replay_hid) || parser.isSet(shot) ||
-      parser.isSet(quit)) {
+  if (scripted) {
     const QString stroke = parser.value(replay), hid = parser.value(replay_hid),
-                  png = parser.value(shot);
+                  png = parser.value(shot), out = parser.value(save);
     const bool quit_after = parser.isSet(quit);
     const auto speed = parser.isSet(replay_fast) ? sketch::gui::PlaybackSpeed::fast
                                                  : sketch::gui::PlaybackSpeed::realtime;
-    auto finish = [&window, png, quit_after](int status) {
+    auto finish = [&window, png, out, quit_after](int status) {
+      if (!out.isEmpty() && !window.files().save_to(out)) {
+        std::fprintf(stderr, "sketch3d: cannot save %s\n", qPrintable(out));
+        status = 1;
+      }
       if (!png.isEmpty() && !window.save_screenshot(png)) {
         std::fprintf(stderr, "sketch3d: cannot write %s\n", qPrintable(png));
         status = 1;

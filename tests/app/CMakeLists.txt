@@ -24,3 +24,15 @@ add_dependencies(sketch_tablet_input_tests sketch3d)
 add_test(NAME app_tablet_input COMMAND sketch_tablet_input_tests)
 set_tests_properties(app_tablet_input PROPERTIES LABELS app TIMEOUT 600
   ENVIRONMENT "SKETCH3D_NO_DIALOGS=1;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/config;XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg/data")
+
+# Crash recovery: the real app as processes (SIGKILL, two at once, scripted runs), each test with
+# its own HOME and XDG folders; no SKETCH3D_NO_DIALOGS, so a dialog would show as a timeout.
+add_executable(sketch_recovery_tests recovery_test.cpp app_test_support.cpp)
+set_target_properties(sketch_recovery_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(sketch_recovery_tests PRIVATE sketch::sketch Qt5::Test)
+target_compile_definitions(sketch_recovery_tests PRIVATE
+  SKETCH_APP="$<TARGET_FILE:sketch3d>"
+  SKETCH_HID_DATA="${PROJECT_SOURCE_DIR}/tests/data/hid")
+add_dependencies(sketch_recovery_tests sketch3d)
+add_test(NAME app_recovery COMMAND sketch_recovery_tests)
+set_tests_properties(app_recovery PROPERTIES LABELS app TIMEOUT 600)
