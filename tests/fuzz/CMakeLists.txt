@@ -46,24 +46,28 @@ foreach(target descriptor decoder recording)
     TIMEOUT 120)
 endforeach()
 
-# The PLY reader, compiled directly from its sources (no TBB, nothing else of libsketch). Its
-# seeds are committed (tests/fuzz/seeds/ply: ASCII, both binary byte orders, the common and
-# the general binary layouts); inputs that once failed stay in tests/fuzz/regressions/ply.
-add_executable(fuzz_ply ply_fuzz.cpp ${CMAKE_SOURCE_DIR}/libsketch/src/ply_file.cpp
-  ${CMAKE_SOURCE_DIR}/libsketch/src/mesh.cpp)
-target_include_directories(fuzz_ply PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
-target_compile_features(fuzz_ply PRIVATE cxx_std_20)
-target_compile_options(fuzz_ply PRIVATE -g -O1 -fno-omit-frame-pointer
-  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-target_link_options(fuzz_ply PRIVATE -fsanitize=fuzzer,address,undefined)
-set(ply_corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_ply)
-file(MAKE_DIRECTORY ${ply_corpus})
-set(ply_regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/ply)
-add_test(NAME fuzz_ply_regressions
-  COMMAND fuzz_ply -runs=0 -rss_limit_mb=2048 ${ply_regressions})
-set_tests_properties(fuzz_ply_regressions PROPERTIES LABELS fuzz TIMEOUT 60)
-add_test(NAME fuzz_ply
-  COMMAND fuzz_ply -seed=1 -runs=${SKETCH_FUZZ_RUNS} -max_total_time=${SKETCH_FUZZ_SECONDS}
-    -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 ${ply_corpus}
-    ${CMAKE_CURRENT_SOURCE_DIR}/seeds/ply ${ply_regressions})
-set_tests_properties(fuzz_ply PROPERTIES LABELS fuzz TIMEOUT 120)
+# The mesh readers (PLY, OBJ, OFF), each compiled directly from its sources (no TBB, nothing
+# else of libsketch). Their seeds are committed (tests/fuzz/seeds/<format>: for PLY ASCII,
+# both binary byte orders, the common and the general binary layouts); inputs that once failed
+# stay in tests/fuzz/regressions/<format>.
+foreach(format ply obj off)
+  set(target fuzz_${format})
+  add_executable(${target} ${format}_fuzz.cpp ${CMAKE_SOURCE_DIR}/libsketch/src/${format}_file.cpp
+    ${CMAKE_SOURCE_DIR}/libsketch/src/mesh.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
+  target_compile_features(${target} PRIVATE cxx_std_20)
+  target_compile_options(${target} PRIVATE -g -O1 -fno-omit-frame-pointer
+    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_${format})
+  file(MAKE_DIRECTORY ${corpus})
+  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${format})
+  add_test(NAME ${target}_regressions
+    COMMAND ${target} -runs=0 -rss_limit_mb=2048 ${regressions})
+  set_tests_properties(${target}_regressions PROPERTIES LABELS fuzz TIMEOUT 60)
+  add_test(NAME ${target}
+    COMMAND ${target} -seed=1 -runs=${SKETCH_FUZZ_RUNS} -max_total_time=${SKETCH_FUZZ_SECONDS}
+      -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 ${corpus}
+      ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${format} ${regressions})
+  set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120)
+endforeach()
