@@ -7,6 +7,7 @@ add_library(sketch
   src/bvh.cpp
   src/bvh_builder.cpp
   src/camera.cpp
+  src/closest_point.cpp
   src/huge_page_allocator.cpp
   src/mesh.cpp
   src/mesh_bvh.cpp

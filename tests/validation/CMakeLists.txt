@@ -15,6 +15,7 @@ foreach(m IN LISTS SKETCH_VALIDATION_MESHES)
 endforeach()
 
 add_executable(sketch_validation_tests
+  closest_point_validation.cpp  # CGAL AABB tree closest_point
   comparison.cpp
   exact_reference.cpp  # the only file that includes CGAL
   ray_sets.cpp

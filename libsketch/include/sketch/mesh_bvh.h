@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <mutex>
 #include <optional>
 #include <span>
@@ -9,6 +11,7 @@
 
 #include "sketch/bvh.h"
 #include "sketch/bvh_builder.h"
+#include "sketch/closest_point.h"
 #include "sketch/huge_page_allocator.h"
 #include "sketch/mesh.h"
 #include "sketch/ray.h"
@@ -79,6 +82,16 @@ class MeshBvh {
                              std::span<std::optional<MeshHit>> out) const;
   /// True if anything is hit with t in (ray.t_min, ray.t_max).
   bool any_hit(const Ray& ray) const;
+  /// Nearest point of the usable triangles to `p` (the mesh's own frame, double), no farther
+  /// than `max_distance`: the smallest distance, and of equally near triangles the lowest id,
+  /// so the answer does not depend on the tree. Nearest boxes are opened first and boxes
+  /// farther than the best point so far are skipped (the wide tree's boxes contain the exact
+  /// ones, so none that could hold the answer is). nullopt when nothing is that near.
+  /// `accept`, when given, limits the search to the triangles it accepts (say, those facing a
+  /// given way).
+  std::optional<ClosestPoint> closest_point(
+      const Vec3d& p, double max_distance = std::numeric_limits<double>::infinity(),
+      const std::function<bool(std::uint32_t)>& accept = {}) const;
 
   /// The binary tree the wide tree was collapsed from (rebuilt on first use unless
   /// options.keep_binary_tree; thread-safe).
@@ -113,6 +126,12 @@ class MeshBvh {
   mutable std::once_flag binary_once_;
   mutable Bvh bvh_;
 };
+
+/// closest_point by testing every usable triangle: the reference in tests.
+std::optional<ClosestPoint> closest_point_brute_force(
+    const TriangleMesh& mesh, const Vec3d& p,
+    double max_distance = std::numeric_limits<double>::infinity(),
+    const std::function<bool(std::uint32_t)>& accept = {});
 
 /// Closest hit by testing every triangle: the ground truth the BVH is checked against (same
 /// tie rule as MeshBvh::closest_hit).

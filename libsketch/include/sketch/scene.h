@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -28,6 +29,26 @@ struct SurfaceFilter {
   static SurfaceFilter meshes_only() { return {true, false, {}}; }
   static SurfaceFilter planes_only() { return {false, true, {}}; }
   bool allows(int surface, SurfaceKind kind) const;
+};
+
+/// What snap() may bind a point to.
+struct SnapOptions {
+  /// Farthest a point may be from the surface it snaps to (world units).
+  double max_distance = std::numeric_limits<double>::infinity();
+  /// When nonzero, only triangles whose normal (either side) is within max_normal_angle_deg
+  /// of this direction (world) are candidates: a curve drawn on the outside of a thin wall
+  /// stays on that side.
+  Vec3d normal{};
+  double max_normal_angle_deg = 90;
+  /// Which meshes (planes are never snapped to).
+  SurfaceFilter filter = SurfaceFilter::meshes_only();
+};
+
+/// A point bound to a mesh: the surface point (surface, triangle, barycentrics, point and unit
+/// normal, facing the query point) and how far the query was from it.
+struct SnappedPoint {
+  SurfaceHit hit;  ///< hit.t is unused (0)
+  double residual = 0;
 };
 
 /// Surfaces are numbered 0, 1, 2, ... in the order they are added, meshes and planes alike.
@@ -69,6 +90,15 @@ class Scene {
   /// a triangle of that mesh. Planes and the view plane have no attachment to follow. The
   /// normal follows the triangle's winding (callers orient it towards their viewer).
   std::optional<SurfaceHit> reattach(const SurfaceHit& hit) const;
+
+  /// Snap-to-surface: the nearest point of the allowed meshes to `point` (world), through each
+  /// mesh's BVH (MeshBvh::closest_point), with the options' distance and normal tests; of
+  /// equally near points the lowest surface, then the lowest triangle wins. Exact up to double
+  /// rounding for meshes whose transform is a similarity (rotation, uniform scale,
+  /// translation: every placement a scan gets from the app); for a transform that shears or
+  /// scales unevenly, the nearest point is searched in the mesh's own frame, which is then
+  /// only close to the world's nearest. nullopt when nothing is within max_distance.
+  std::optional<SnappedPoint> snap(const Vec3d& point, const SnapOptions& options = {}) const;
 
  private:
   struct Surface {

@@ -23,6 +23,7 @@ target_sources(sketch PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/resample.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/scene.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/smoothing.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/snap_to_surface.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/stroke.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/vtp_export.cpp
 )

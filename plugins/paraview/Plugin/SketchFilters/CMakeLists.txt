@@ -1,16 +1,14 @@
 # The filters and readers, as one VTK module linked into the plugin. The helpers (VTK <-> libsketch
-# adapter, MPI reduction, closest-point BVH query) are private sources of the same module.
+# adapter, MPI reduction) are private sources of the same module.
 set(classes
   vtkSketchCurveOnSurface
   vtkSketchDocumentReader
   vtkSketchStrokeProjection
   vtkSketchTriangleNumbering)
 set(private_sources
-  sketch_closest_point.cxx
   sketch_parallel.cxx
   sketch_vtk_adapter.cxx)
 set(private_headers
-  sketch_closest_point.h
   sketch_parallel.h
   sketch_vtk_adapter.h)
 vtk_module_add_module(SketchFilters

@@ -16,7 +16,6 @@
 #include "sketch/curve.h"
 #include "sketch/curve_fitting.h"
 #include "sketch/scene.h"
-#include "sketch_closest_point.h"
 #include "sketch_parallel.h"
 #include "sketch_vtk_adapter.h"
 
@@ -26,16 +25,14 @@ using sketch::Vec3d;
 
 namespace {
 
-/// The surface with what the queries need: a scene over one mesh (ray casts) and its BVH
-/// (nearest points).
+/// The surface with what the queries need: a scene over one mesh (ray casts and nearest
+/// points, both through its BVH).
 struct Queries {
   std::shared_ptr<const sketch::MeshBvh> bvh;
   sketch::Scene scene;
   explicit Queries(const sketchpv::SurfacePiece& piece) {
     if (piece.size() == 0) return;
-    sketch::MeshBvhOptions options;
-    options.keep_binary_tree = true;  // the nearest-point traversal walks the binary tree
-    bvh = std::make_shared<const sketch::MeshBvh>(*piece.mesh, options);
+    bvh = std::make_shared<const sketch::MeshBvh>(*piece.mesh);
     scene.add_mesh(piece.mesh, bvh);
   }
 };
@@ -52,14 +49,12 @@ std::optional<sketch::SurfaceHit> land(const Queries& q, const Settings& s, cons
   if (!q.bvh) return std::nullopt;
   std::optional<sketch::SurfaceHit> hit;
   if (s.mode == vtkSketchCurveOnSurface::NEAREST) {
-    if (auto n = sketchpv::nearest_point(*q.bvh, p)) {
-      const auto& t = q.bvh->mesh().triangles[n->triangle];
-      const Vec3d a(q.bvh->mesh().positions[t[0]]), b(q.bvh->mesh().positions[t[1]]),
-          c(q.bvh->mesh().positions[t[2]]);
-      Vec3d normal = sketch::normalize(cross(b - a, c - a));
-      if (dot(normal, p - n->point) < 0) normal = -normal;
-      hit = sketch::SurfaceHit{0,        n->triangle, n->b1, n->b2, std::sqrt(n->distance2),
-                               n->point, normal};
+    // libsketch's snap-to-surface: the nearest point through the BVH, normal facing p.
+    sketch::SnapOptions options;
+    if (s.max_distance > 0) options.max_distance = s.max_distance;
+    if (auto n = q.scene.snap(p, options)) {
+      hit = n->hit;
+      hit->t = n->residual;
     }
   } else {
     const auto filter = sketch::SurfaceFilter::meshes_only();
