@@ -87,7 +87,7 @@ TriangleMesh read_off(std::istream& in, const std::string& name) {
 
   TriangleMesh mesh;
   std::vector<Vec3d> world;
-  world.reserve(std::min<std::size_t>(nv, 1 << 24));
+  world.reserve(std::min<std::size_t>(nv, 1 << 20));  // a hostile count costs no more
   for (std::size_t i = 0; i < nv; ++i) {
     if (!lines.next(tok))
       lines.fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) +
