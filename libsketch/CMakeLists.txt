@@ -61,9 +61,5 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sketchConfig.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sketch)
 
 # Parts of the core kept in their own folders add their sources to the same library.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/tablet/CMakeLists.txt)
-  add_subdirectory(src/tablet)
-endif()
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/src/strokes/CMakeLists.txt)
-  add_subdirectory(src/strokes)
-endif()
+add_subdirectory(src/tablet)
+add_subdirectory(src/strokes)
