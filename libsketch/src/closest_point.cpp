@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <array>
-#include <utility>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "leaf_intersect.h"
@@ -55,8 +55,8 @@ namespace {
 
 ClosestPoint on_triangle(const TriangleMesh& mesh, std::uint32_t k, const Vec3d& p) {
   const auto& t = mesh.triangles[k];
-  ClosestPoint r = closest_on_triangle(p, Vec3d(mesh.positions[t[0]]),
-                                       Vec3d(mesh.positions[t[1]]), Vec3d(mesh.positions[t[2]]));
+  ClosestPoint r = closest_on_triangle(p, Vec3d(mesh.positions[t[0]]), Vec3d(mesh.positions[t[1]]),
+                                       Vec3d(mesh.positions[t[2]]));
   r.triangle = k;
   return r;
 }

@@ -43,8 +43,7 @@ void set_world_positions(TriangleMesh& mesh, std::span<const Vec3d> world) {
     if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) > kMaxCoordinate) {
       std::ostringstream msg;
       msg << "vertex " << i << " (" << p.x << " " << p.y << " " << p.z
-          << ") is too far from the origin (coordinates must be within +-" << kMaxCoordinate
-          << ")";
+          << ") is too far from the origin (coordinates must be within +-" << kMaxCoordinate << ")";
       throw std::range_error(msg.str());
     }
     b.grow(p);

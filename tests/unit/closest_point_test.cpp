@@ -19,12 +19,12 @@ TEST(ClosestPoint, EachVoronoiRegionOfATriangle) {
     Vec3d p, expected;
   };
   const Case cases[] = {
-      {{-1, -1, 3}, a},          // vertex a
-      {{3, -0.5, 1}, b},         // vertex b
-      {{-0.5, 3, -1}, c},        // vertex c
-      {{1, -2, 0}, {1, 0, 0}},   // edge ab
-      {{-2, 1, 0}, {0, 1, 0}},   // edge ac
-      {{2, 2, 5}, {1, 1, 0}},    // edge bc
+      {{-1, -1, 3}, a},                 // vertex a
+      {{3, -0.5, 1}, b},                // vertex b
+      {{-0.5, 3, -1}, c},               // vertex c
+      {{1, -2, 0}, {1, 0, 0}},          // edge ab
+      {{-2, 1, 0}, {0, 1, 0}},          // edge ac
+      {{2, 2, 5}, {1, 1, 0}},           // edge bc
       {{0.5, 0.5, -4}, {0.5, 0.5, 0}},  // face
   };
   for (const Case& k : cases) {
@@ -70,8 +70,8 @@ TEST(ClosestPoint, TiesGoToTheLowestTriangleAndLimitsHold) {
   EXPECT_TRUE(bvh.closest_point(above, 0.25));
   // A filter that refuses the nearest triangles makes the search look further.
   const auto nearest = bvh.closest_point(above);
-  const auto other = bvh.closest_point(
-      above, 10, [&](std::uint32_t k) { return k != nearest->triangle; });
+  const auto other =
+      bvh.closest_point(above, 10, [&](std::uint32_t k) { return k != nearest->triangle; });
   ASSERT_TRUE(other);
   EXPECT_NE(other->triangle, nearest->triangle);
   EXPECT_EQ(other->distance2, closest_point_brute_force(grid, above, 10, [&](std::uint32_t k) {
@@ -120,8 +120,8 @@ TEST(Snap, DistanceAndNormalTests) {
   Scene scene;
   scene.add_mesh(plate);
   // The wall: the grid turned upright (normal along x) and moved to x = 0.3.
-  scene.add_mesh(wall, AffineTransform::translation({0.3, 0, 0}) *
-                           AffineTransform::rotation({0, 1, 0}, -90));
+  scene.add_mesh(
+      wall, AffineTransform::translation({0.3, 0, 0}) * AffineTransform::rotation({0, 1, 0}, -90));
   const Vec3d p{0.2, 0.1, 0.5};  // 0.1 from the wall, 0.5 above the plate
   auto snapped = scene.snap(p);
   ASSERT_TRUE(snapped);

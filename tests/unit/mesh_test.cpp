@@ -80,8 +80,7 @@ TEST(MeshOrigin, FarMeshesGetTheirCentreRoundedBelowTheirSize) {
             (Vec3d{500100, 4000500, 100}));
   // 3 units across: rounded to units; a tiny box far away: to units as well.
   EXPECT_EQ(choose_origin(box({1000.2, -0.5, -0.5}, {1003.2, 0.5, 0.5})), (Vec3d{1002, 0, 0}));
-  EXPECT_EQ(choose_origin(box({7e6 + 0.3, 0, 0}, {7e6 + 0.31, 0.01, 0.01})),
-            (Vec3d{7e6, 0, 0}));
+  EXPECT_EQ(choose_origin(box({7e6 + 0.3, 0, 0}, {7e6 + 0.31, 0.01, 0.01})), (Vec3d{7e6, 0, 0}));
 }
 
 TEST(MeshOrigin, WorldPositionsKeepTheirDoubles) {

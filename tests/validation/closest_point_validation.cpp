@@ -62,8 +62,8 @@ TEST_P(ClosestPointVsCgal, SameDistanceAndTriangle) {
       p = lo + Vec3d{u(rng) * d.x, u(rng) * d.y, u(rng) * d.z};
     } else {
       // Just off the surface: a point of a random triangle moved along its normal.
-      const auto& t = mesh.triangles[ids[static_cast<std::size_t>(unit(rng) * ids.size()) %
-                                         ids.size()]];
+      const auto& t =
+          mesh.triangles[ids[static_cast<std::size_t>(unit(rng) * ids.size()) % ids.size()]];
       const Vec3d a(mesh.positions[t[0]]), b(mesh.positions[t[1]]), c(mesh.positions[t[2]]);
       double s = unit(rng), r = unit(rng);
       if (s + r > 1) s = 1 - s, r = 1 - r;
@@ -89,9 +89,10 @@ TEST_P(ClosestPointVsCgal, SameDistanceAndTriangle) {
   }
   // Points far from the scan often snap to a vertex or an edge that several triangles share (a
   // tie); points just off the surface mostly land inside their triangle.
-  std::printf("%s: %zu of %d on the same triangle as CGAL (%zu of %d just off the surface), "
-              "%zu at a shared edge or vertex\n",
-              GetParam().c_str(), same_triangle, n, near_same, n / 2, ties);
+  std::printf(
+      "%s: %zu of %d on the same triangle as CGAL (%zu of %d just off the surface), "
+      "%zu at a shared edge or vertex\n",
+      GetParam().c_str(), same_triangle, n, near_same, n / 2, ties);
   EXPECT_GT(near_same, n / 2 * 0.95) << ties << " ties";
 }
 

@@ -113,8 +113,7 @@ class Scene {
     DrawingPlane plane;
   };
   static Surface mesh_surface(std::shared_ptr<const TriangleMesh> mesh,
-                              std::shared_ptr<const MeshBvh> bvh,
-                              const AffineTransform& transform);
+                              std::shared_ptr<const MeshBvh> bvh, const AffineTransform& transform);
   const Surface& at(int surface) const;
   /// `ray` in the mesh's own frame, bounded by t_max when finite.
   static Ray local_ray(const Surface& s, const RayD& ray, double t_max);

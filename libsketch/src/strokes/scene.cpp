@@ -36,8 +36,8 @@ Scene::Surface Scene::mesh_surface(std::shared_ptr<const TriangleMesh> mesh,
                                    const AffineTransform& transform) {
   const AffineTransform placement = transform * AffineTransform::translation(mesh->origin);
   const AffineTransform inverse = placement.inverse();  // throws for a singular transform
-  return Surface{SurfaceKind::mesh, std::move(mesh), std::move(bvh), transform, placement,
-                 inverse, {}};
+  return Surface{
+      SurfaceKind::mesh, std::move(mesh), std::move(bvh), transform, placement, inverse, {}};
 }
 
 int Scene::add_plane(const DrawingPlane& plane) {

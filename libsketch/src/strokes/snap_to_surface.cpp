@@ -28,10 +28,9 @@ std::optional<SnappedPoint> Scene::snap(const Vec3d& point, const SnapOptions& o
       const double len = length(n);
       return len > 0 && std::abs(dot(n, wanted)) >= min_cos * len;
     };
-    const auto found = by_normal
-                           ? s.bvh->closest_point(s.inverse.apply_point(point), local_limit,
-                                                  faces_the_way)
-                           : s.bvh->closest_point(s.inverse.apply_point(point), local_limit);
+    const auto found =
+        by_normal ? s.bvh->closest_point(s.inverse.apply_point(point), local_limit, faces_the_way)
+                  : s.bvh->closest_point(s.inverse.apply_point(point), local_limit);
     if (!found) continue;
     SnappedPoint snapped{mesh_point(i, s, found->triangle, found->b1, found->b2), 0};
     snapped.residual = length(snapped.hit.point - point);

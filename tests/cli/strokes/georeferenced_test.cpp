@@ -137,8 +137,7 @@ std::vector<std::vector<std::string>> rows_of(const std::string& text, char sepa
 /// Every [x, y, z] under the keys that hold points (samples' points, curve control points,
 /// markup positions, the camera's position and focal point), in document order.
 void json_points(const Json& j, bool is_point_key, Triples& out) {
-  if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() &&
-      j[2].is_number()) {
+  if (j.is_array() && j.size() == 3 && j[0].is_number() && j[1].is_number() && j[2].is_number()) {
     if (is_point_key) out.push_back({j[0].get<double>(), j[1].get<double>(), j[2].get<double>()});
     return;
   }
@@ -148,8 +147,7 @@ void json_points(const Json& j, bool is_point_key, Triples& out) {
   } else if (j.is_object()) {
     for (const auto& [key, value] : j.items())
       json_points(value,
-                  key == "points" || key == "segments" || key == "position" ||
-                      key == "focal_point",
+                  key == "points" || key == "segments" || key == "position" || key == "focal_point",
                   out);
   }
 }
@@ -157,7 +155,8 @@ void json_points(const Json& j, bool is_point_key, Triples& out) {
 Triples obj_points(const std::string& text) {
   Triples out;
   for (const auto& r : rows_of(text, ' '))
-    if (r.size() == 4 && r[0] == "v") out.push_back({std::stod(r[1]), std::stod(r[2]), std::stod(r[3])});
+    if (r.size() == 4 && r[0] == "v")
+      out.push_back({std::stod(r[1]), std::stod(r[2]), std::stod(r[3])});
   return out;
 }
 
@@ -197,8 +196,8 @@ Drawing draw(const ScratchDir& dir, const std::string& mesh, const Vec3d& offset
   const std::string stroke = dir.write("stroke.csv", stroke_csv());
   const std::string rays = dir.write(tag + ".rays", rays_text(offset));
   auto out = [&](const std::string& ext) { return dir.file(tag + ext).string(); };
-  const std::string base = "project --mesh '" + mesh + "' --camera '" + camera + "' --stroke '" +
-                           stroke + "' --out '";
+  const std::string base =
+      "project --mesh '" + mesh + "' --camera '" + camera + "' --stroke '" + stroke + "' --out '";
   Drawing d;
   CliResult r = run_cli(base + out(".hits.csv") + "'");
   EXPECT_EQ(r.status, 0) << r.err;
@@ -221,7 +220,9 @@ Drawing draw(const ScratchDir& dir, const std::string& mesh, const Vec3d& offset
   return d;
 }
 
-double tolerance() { return 1e-6 * armadillo().diagonal; }
+double tolerance() {
+  return 1e-6 * armadillo().diagonal;
+}
 
 void expect_moved(const Triples& original, const Triples& moved, const Vec3d& offset,
                   const std::string& what) {
@@ -243,10 +244,10 @@ void expect_same_drawing(const Drawing& a, const Drawing& b, const Vec3d& offset
     if (a.samples[i][1] != "1") continue;
     ++hits;
     same_triangle += a.samples[i][6] == b.samples[i][6] ? 1 : 0;
-    pa.push_back({std::stod(a.samples[i][2]), std::stod(a.samples[i][3]),
-                  std::stod(a.samples[i][4])});
-    pb.push_back({std::stod(b.samples[i][2]), std::stod(b.samples[i][3]),
-                  std::stod(b.samples[i][4])});
+    pa.push_back(
+        {std::stod(a.samples[i][2]), std::stod(a.samples[i][3]), std::stod(a.samples[i][4])});
+    pb.push_back(
+        {std::stod(b.samples[i][2]), std::stod(b.samples[i][3]), std::stod(b.samples[i][4])});
   }
   ASSERT_GT(hits, 300u);
   ASSERT_LT(hits, a.samples.size() - 100) << "the stroke should also miss the scan";

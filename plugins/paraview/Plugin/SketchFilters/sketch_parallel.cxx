@@ -69,8 +69,7 @@ SurfacePiece gather_triangles(vtkMultiProcessController* controller, const Surfa
   for (std::size_t i = 0; i + kWidth <= all.size(); i += kWidth) {
     std::array<sketch::Vec3d, 3> v;
     for (int j = 0; j < 3; ++j)
-      v[static_cast<std::size_t>(j)] = {all[i + 1 + 3 * j], all[i + 2 + 3 * j],
-                                        all[i + 3 + 3 * j]};
+      v[static_cast<std::size_t>(j)] = {all[i + 1 + 3 * j], all[i + 2 + 3 * j], all[i + 3 + 3 * j]};
     triangles.emplace(static_cast<std::int64_t>(all[i]), v);
   }
   SurfacePiece out;
