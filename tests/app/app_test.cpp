@@ -234,7 +234,10 @@ class AppTest : public QObject {
     QVERIFY2(lit > 200, qPrintable(QString("only %1 bright pixels").arg(lit)));
   }
 
-  // Draws on the bundled dragon the way a user would and keeps the picture for the README.
+  // Draws on the bundled dragon the way a user would and keeps the picture for the README
+  // ("Three pressure strokes on the bundled 202k-triangle dragon, with the placement onto meshes,
+  // else the plane. The strokes that leave the scan continue on the drawing plane."), and checks
+  // that the strokes and the picture are what it says.
   void drawingOnTheSampleScan() {
     MainWindow w;
     w.resize(1100, 720);
@@ -244,15 +247,20 @@ class AppTest : public QObject {
     QVERIFY(opened.wait(60000));
     QTest::qWait(100);
     w.set_stroke_style(StrokeStyle::tube);
+    QCOMPARE(w.session().settings.placement, Placement::meshes_then_plane);
     const double vw = w.view().camera().viewport_width, vh = w.view().camera().viewport_height;
     const Color colours[] = {{0.95, 0.35, 0.1}, {0.1, 0.6, 0.95}, {0.2, 0.8, 0.3}};
+    // Display y of stroke k at u in 0..1 (display y grows upwards).
+    auto stroke_y = [vh](int k, double u) {
+      return vh * (0.38 + 0.12 * k + 0.05 * std::sin(u * 9 + k));
+    };
     for (int k = 0; k < 3; ++k) {
       std::vector<PenSample> samples;
       for (int i = 0; i <= 300; ++i) {
         const double u = i / 300.0;
         PenSample p;
         p.x = vw * (0.28 + 0.45 * u);
-        p.y = vh * (0.38 + 0.12 * k + 0.05 * std::sin(u * 9 + k));
+        p.y = stroke_y(k, u);
         p.pressure = 0.35 + 0.65 * std::sin(u * M_PI);
         p.time = u * 1.5;
         samples.push_back(p);
@@ -260,14 +268,138 @@ class AppTest : public QObject {
       w.session().color = colours[k];
       replay_stroke(w, samples);
     }
-    QCOMPARE(w.session().document().strokes.size(), std::size_t{3});
-    for (const DrawnStroke& s : w.session().document().strokes)
+    const auto& strokes = w.session().document().strokes;
+    QCOMPARE(strokes.size(), std::size_t{3});
+
+    // The strokes: each sample on the dragon where its ray meets the dragon (every triangle
+    // tested, no BVH), else on the drawing plane; the three strokes leave the scan somewhere.
+    const Scene& scene = w.session().scene();
+    QCOMPARE(scene.kind(0), SurfaceKind::mesh);
+    QVERIFY(scene.placement(0).is_identity());  // the sample scan sits at the world origin
+    const TriangleMesh& dragon = scene.mesh(0);
+    QVERIFY(dragon.triangle_count() > 200000);
+    const int plane = w.session().active_plane_surface();
+    QVERIFY(plane >= 0);
+    const DrawingPlane& ground = scene.plane(plane);
+    int on_plane = 0;
+    for (std::size_t k = 0; k < strokes.size(); ++k) {
+      const DrawnStroke& s = strokes[k];
+      QCOMPARE(s.color, colours[k]);
       QVERIFY(s.projection.hit_count() > 100);
+      for (std::size_t i = 0; i < s.stroke.samples.size(); ++i) {
+        const auto& hit = s.projection.points[i];
+        on_plane += hit && hit->surface == plane;
+        if (i % 15 != 0) continue;
+        const QString at = QString("stroke %1 sample %2: ").arg(k).arg(i);
+        const RayD ray = s.stroke.camera.ray(s.stroke.samples[i].x, s.stroke.samples[i].y);
+        const auto truth = closest_hit_brute_force(dragon, ray.to_float());
+        QVERIFY2(hit, qPrintable(at + "not placed"));
+        if (truth) {
+          QVERIFY2(
+              hit->surface == 0 && static_cast<std::uint32_t>(hit->triangle) == truth->triangle,
+              qPrintable(at + QString("on surface %1 triangle %2, the ray meets triangle %3")
+                                  .arg(hit->surface)
+                                  .arg(hit->triangle)
+                                  .arg(truth->triangle)));
+          QVERIFY2(length(hit->point - ray.at(truth->t)) < 1e-6,
+                   qPrintable(at + "not where its ray meets the dragon"));
+        } else {
+          QVERIFY2(hit->surface == plane, qPrintable(at + "misses the dragon, not on the plane"));
+          QVERIFY2(std::abs(dot(hit->point - ground.point, normalize(ground.normal))) < 1e-9,
+                   qPrintable(at + "off the drawing plane"));
+        }
+      }
+    }
+    QVERIFY2(on_plane > 10, qPrintable(QString("%1 samples continue on the plane").arg(on_plane)));
+
     w.strokes_panel().select(std::nullopt);
     QTest::qWait(50);
     w.view().render();
+    const QImage view = w.view().grabFramebuffer().convertToFormat(QImage::Format_RGB32);
     QDir().mkpath(SKETCH_ACTUAL_DIR);
     QVERIFY(w.grab().save(QString(SKETCH_ACTUAL_DIR) + "/sketch3d-window.png"));
+
+    // The picture: the same view without the strokes (undone) is the control. The pixels the
+    // strokes change take their colours, each stroke along its own path on the screen, and
+    // none shows the selection colour.
+    QUndoStack* undo = w.session().undo_stack();
+    for (int k = 0; k < 3; ++k)
+      undo->undo();
+    QCOMPARE(w.session().document().strokes.size(), std::size_t{0});
+    w.view().render();
+    const QImage bare = w.view().grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    QCOMPARE(bare.size(), view.size());
+    const double sx = view.width() / vw, sy = view.height() / vh;
+    // Which stroke's screen path a pixel is on (within 6 pixels of its samples' display points),
+    // or -1; the paths are at least 12 pixels apart.
+    auto path_of = [&](int x, int y) {
+      const double u = (x / sx / vw - 0.28) / 0.45;
+      if (u < -0.02 || u > 1.02) return -1;
+      const double display_y = (view.height() - 0.5 - y) / sy;
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(display_y - stroke_y(k, std::clamp(u, 0.0, 1.0))) < 6) return k;
+      return -1;
+    };
+    // The nearest of the three colours by hue (shading scales the brightness), or -1.
+    auto colour_of = [&](const QColor& a) {
+      int best = -1;
+      double best_d = 0.15;
+      const double sum = a.red() + a.green() + a.blue() + 1e-9;
+      for (int k = 0; k < 3; ++k) {
+        const double csum = colours[k].r + colours[k].g + colours[k].b;
+        const double d = std::abs(a.red() / sum - colours[k].r / csum) +
+                         std::abs(a.green() / sum - colours[k].g / csum) +
+                         std::abs(a.blue() / sum - colours[k].b / csum);
+        if (d < best_d) {
+          best_d = d;
+          best = k;
+        }
+      }
+      return best;
+    };
+    int on_path[3] = {0, 0, 0}, coloured[3][3] = {}, changed = 0, off_paths = 0, selected = 0,
+        dragon_pixels = 0;
+    for (int y = 0; y < view.height(); ++y)
+      for (int x = 0; x < view.width(); ++x) {
+        const QColor a = view.pixelColor(x, y), b = bare.pixelColor(x, y);
+        if (b.red() > 150 && std::abs(b.red() - b.blue()) < 60) ++dragon_pixels;  // cream
+        const int diff = std::max({std::abs(a.red() - b.red()), std::abs(a.green() - b.green()),
+                                   std::abs(a.blue() - b.blue())});
+        if (diff <= 48) continue;
+        ++changed;
+        if (a.red() > 200 && a.green() > 200 && a.blue() < 120) ++selected;
+        const int k = path_of(x, y);
+        if (k < 0) {
+          ++off_paths;
+          continue;
+        }
+        ++on_path[k];
+        if (const int c = colour_of(a); c >= 0) ++coloured[k][c];
+      }
+    QVERIFY2(dragon_pixels > view.width() * view.height() / 20,
+             qPrintable(QString("the dragon covers %1 pixels").arg(dragon_pixels)));
+    QCOMPARE(selected, 0);
+    // Only the strokes changed the picture, each along its own path and in its own colour.
+    // (Tubes 2-4 pixels wide: their edge pixels blend with what is behind, so only about
+    // two thirds of a stroke's pixels keep its hue.)
+    QVERIFY2(off_paths < 0.03 * changed,
+             qPrintable(QString("%1 of %2 changed pixels are off the strokes' paths")
+                            .arg(off_paths)
+                            .arg(changed)));
+    for (int k = 0; k < 3; ++k) {
+      const QString what = QString("stroke %1: %2 changed pixels on its path, of colours %3 %4 %5")
+                               .arg(k)
+                               .arg(on_path[k])
+                               .arg(coloured[k][0])
+                               .arg(coloured[k][1])
+                               .arg(coloured[k][2]);
+      QVERIFY2(on_path[k] > 400, qPrintable(what));
+      QVERIFY2(coloured[k][k] > 0.4 * on_path[k], qPrintable(what));
+      for (int j = 0; j < 3; ++j)
+        if (j != k) QVERIFY2(coloured[k][j] < 0.05 * coloured[k][k], qPrintable(what));
+    }
+    for (int k = 0; k < 3; ++k)
+      undo->redo();
   }
 
   /// The sphere moved to UTM-like coordinates, drawn on through the same view moved with it:
@@ -359,6 +491,18 @@ class AppTest : public QObject {
     }
   }
 
+  /// Pixels of a stroke in the default colour (0.9, 0.35, 0.1), shaded: red well above green and
+  /// blue. The cream sphere, the grey background and the selection's yellow do not qualify.
+  static int default_colour_pixels(const QImage& image) {
+    int n = 0;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) {
+        const QColor c = image.pixelColor(x, y);
+        n += c.red() > c.green() + 60 && c.red() > c.blue() + 90 ? 1 : 0;
+      }
+    return n;
+  }
+
   void renderingMatchesTheBaseline() {
     auto w = open_sphere();
     w->strokes_panel().hide();
@@ -376,24 +520,61 @@ class AppTest : public QObject {
     }
     replay_stroke(*w, samples);
     QCOMPARE(w->session().document().strokes.size(), std::size_t{1});
+    // A stroke just drawn is selected: deselect it, so that the picture shows its own colour.
+    w->strokes_panel().select(std::nullopt);
     w->view().render();
     const QImage actual = w->view().grabFramebuffer();
+    // The control: the same view with the stroke undone.
+    w->session().undo_stack()->undo();
+    QCOMPARE(w->session().document().strokes.size(), std::size_t{0});
+    w->view().render();
+    const QImage control = w->view().grabFramebuffer();
+
     QDir().mkpath(SKETCH_ACTUAL_DIR);
     const QString baseline = QString(SKETCH_BASELINES) + "/sphere_stroke.png";
     if (qEnvironmentVariableIsSet("SKETCH3D_UPDATE_BASELINES")) actual.save(baseline);
     const QImage expected(baseline);
-    // Threshold: a pixel changes when a channel moves by more than 48 of 255 (beyond
-    // anti-aliasing and rasteriser rounding); at most 1% of the pixels may change (a stroke
-    // or mesh that moved, vanished or changed colour changes far more).
-    const auto d = testing::compare_images(actual, expected, 48);
-    if (!d.comparable || d.changed_fraction > 0.01) {
-      const QString out = QString(SKETCH_ACTUAL_DIR) + "/sphere_stroke.png";
+    const QString out = QString(SKETCH_ACTUAL_DIR) + "/sphere_stroke.png";
+    // The stroke is there in its own colour, in the picture and in the baseline alike (the
+    // stroke is thin: about 0.3% of the view).
+    const int actual_stroke = default_colour_pixels(actual);
+    const int expected_stroke = default_colour_pixels(expected);
+    const int control_stroke = default_colour_pixels(control);
+    const QString counts = QString(
+                               "stroke-coloured pixels: %1 drawn, %2 in the baseline, %3 without "
+                               "the stroke")
+                               .arg(actual_stroke)
+                               .arg(expected_stroke)
+                               .arg(control_stroke);
+    if (expected_stroke < 200 || actual_stroke < 200 ||
+        std::abs(actual_stroke - expected_stroke) > 0.1 * expected_stroke || control_stroke > 0) {
       actual.save(out);
-      QFAIL(qPrintable(QString("image differs from %1: %2% of pixels changed; actual saved as %3")
+      QFAIL(qPrintable(counts + "; actual saved as " + out));
+    }
+    // Threshold: a pixel changes when a channel moves by more than 48 of 255 (beyond
+    // anti-aliasing and rasteriser rounding). At most a quarter of the stroke's own pixels may
+    // change (and never more than 1% of the view): a stroke that vanished, moved or changed
+    // colour changes all of its pixels; so does a mesh that moved.
+    const double pixels = double(actual.width()) * actual.height();
+    const double allowed = std::min(0.01 * pixels, 0.25 * expected_stroke);
+    const auto d = testing::compare_images(actual, expected, 48);
+    if (!d.comparable || d.changed_fraction * pixels > allowed) {
+      actual.save(out);
+      QFAIL(qPrintable(QString("image differs from %1: %2 pixels changed, %3 allowed; actual "
+                               "saved as %4")
                            .arg(baseline)
-                           .arg(d.changed_fraction * 100)
+                           .arg(d.changed_fraction * pixels)
+                           .arg(allowed)
                            .arg(out)));
     }
+    // The control, without the stroke, must fail the same comparison.
+    const auto c = testing::compare_images(control, expected, 48);
+    QVERIFY(c.comparable);
+    QVERIFY2(c.changed_fraction * pixels > allowed,
+             qPrintable(QString("the view without the stroke passes the comparison: %1 pixels "
+                                "changed, %2 allowed")
+                            .arg(c.changed_fraction * pixels)
+                            .arg(allowed)));
   }
 };
 

@@ -2,9 +2,12 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <random>
 #include <sstream>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "cli_runner.h"
@@ -241,6 +244,20 @@ TEST(CliErrors, BadMeshFilesNameTheFile) {
   expect_error(dir.write("points.obj", "v 0 0 0\nv 1 0 0\n"), "holds no triangles");
 }
 
+// A directory given as a mesh is named as one, whatever its name ends in (and whichever reader,
+// ours or VTK's, that ending picks).
+TEST(CliErrors, ADirectoryIsNotAMeshFile) {
+  const ScratchDir dir;
+  for (const char* name : {"scan.ply", "scan.obj", "scan.off", "scan.stl", "scan.vtp", "scan"}) {
+    const std::filesystem::path folder = dir.file(name);
+    std::filesystem::create_directory(folder);
+    const CliResult r = run_cli("info --mesh '" + folder.string() + "'");
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_NE(r.err.find(folder.string() + ": is a directory, not a mesh file"), std::string::npos)
+        << r.err;
+  }
+}
+
 TEST(CliErrors, UsageMistakes) {
   EXPECT_EQ(run_cli("").status, 2);
   EXPECT_EQ(run_cli("frobnicate").status, 2);
@@ -251,26 +268,131 @@ TEST(CliErrors, UsageMistakes) {
             std::string::npos);
 }
 
+/// The value after "key: " on its own line of `text`, or empty.
+std::string info_value(const std::string& text, const std::string& key) {
+  for (const std::string& line : lines_of(text))
+    if (line.rfind(key + ": ", 0) == 0) return line.substr(key.size() + 2);
+  return {};
+}
+
+/// "[x y z] - [x y z]" as two points.
+bool parse_bounds(const std::string& text, double lo[3], double hi[3]) {
+  char a, b, dash, c, d;
+  std::istringstream s(text);
+  return static_cast<bool>(s >> a >> lo[0] >> lo[1] >> lo[2] >> b >> dash >> c >> hi[0] >> hi[1] >>
+                           hi[2] >> d) &&
+         a == '[' && b == ']' && dash == '-' && c == '[' && d == ']';
+}
+
+/// A mesh written by the test: random vertices in a box it knows, polygons of 3 to 7 vertices
+/// (fan-triangulated by the reader: k - 2 triangles each), as OFF.
+struct WrittenMesh {
+  std::string text;
+  std::size_t vertices = 0, triangles = 0;
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+};
+
+WrittenMesh random_polygon_mesh(unsigned seed, const double centre[3], double size) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  WrittenMesh m;
+  m.vertices = 300 + rng() % 200;
+  std::vector<std::string> faces;
+  std::ostringstream v;
+  v.precision(17);
+  for (std::size_t i = 0; i < m.vertices; ++i) {
+    double p[3];
+    for (int a = 0; a < 3; ++a) {
+      // Each axis its own extent, so that a swapped or repeated axis shows.
+      p[a] = centre[a] + size * (0.2 + 0.4 * a) * u(rng);
+      m.lo[a] = std::min(m.lo[a], p[a]);
+      m.hi[a] = std::max(m.hi[a], p[a]);
+    }
+    v << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  const std::size_t polygons = 150 + rng() % 100;
+  std::ostringstream f;
+  for (std::size_t i = 0; i < polygons; ++i) {
+    const std::size_t k = 3 + rng() % 5;
+    m.triangles += k - 2;
+    f << k;
+    for (std::size_t j = 0; j < k; ++j)
+      f << " " << rng() % m.vertices;
+    f << "\n";
+  }
+  m.text = "OFF\n" + std::to_string(m.vertices) + " " + std::to_string(polygons) + " 0\n" +
+           v.str() + f.str();
+  return m;
+}
+
 TEST(CliInfo, ReportsCountsBoundsAndBothBuilders) {
   const ScratchDir dir;
-  const CliResult r = run_cli("info --mesh '" + dir.write("cube.off", cube_off()) + "'");
-  ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("triangles: 12\n"), std::string::npos);
-  EXPECT_NE(r.out.find("bounds: [-1 -1 -1] - [1 1 1]"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("bvh sah"), std::string::npos);
-  EXPECT_NE(r.out.find("bvh median"), std::string::npos);
+  // Near the world origin, and in UTM-like coordinates (stored from an origin of its own).
+  const double near[3] = {0.3, -2, 1}, far[3] = {500123, 4000456, 130};
+  for (const auto& [centre, size, seed] : std::vector<std::tuple<const double*, double, unsigned>>{
+           {near, 4.0, 5u}, {far, 150.0, 6u}}) {
+    const WrittenMesh m = random_polygon_mesh(seed, centre, size);
+    const std::string path = dir.write("mesh" + std::to_string(seed) + ".off", m.text);
+    const CliResult r = run_cli("info --mesh '" + path + "'");
+    ASSERT_EQ(r.status, 0) << r.err;
+    SCOPED_TRACE(r.out);
+    EXPECT_EQ(info_value(r.out, "mesh"), path);
+    EXPECT_EQ(info_value(r.out, "vertices"), std::to_string(m.vertices));
+    EXPECT_EQ(info_value(r.out, "triangles"), std::to_string(m.triangles));
+    EXPECT_EQ(info_value(r.out, "non-finite vertices"), "0");
+    double lo[3], hi[3];
+    ASSERT_TRUE(parse_bounds(info_value(r.out, "bounds"), lo, hi));
+    for (int a = 0; a < 3; ++a) {
+      // Printed with 12 significant digits; the mesh keeps floats relative to its origin.
+      const double tol = 1e-6 * size + 1e-11 * std::abs(centre[a]);
+      EXPECT_NEAR(lo[a], m.lo[a], tol) << "axis " << a;
+      EXPECT_NEAR(hi[a], m.hi[a], tol) << "axis " << a;
+    }
+    // README, "Georeferenced scans": the origin is (0, 0, 0) near the world origin, else the
+    // bounding box's centre rounded to a power of ten below its size: 150 units around
+    // (500123, 4000456, 130) are stored from (500100, 4000500, 100).
+    EXPECT_EQ(info_value(r.out, "origin"), seed == 5u ? "0 0 0" : "500100 4000500 100");
+    // Both builders, each a binary tree over every triangle: 2 leaves - 1 nodes, and the leaves
+    // hold at least every triangle.
+    for (const std::string builder : {"sah   ", "median"}) {
+      const std::string stats = info_value(r.out, "bvh " + builder);
+      ASSERT_FALSE(stats.empty()) << builder;
+      std::size_t nodes = 0, leaves = 0, depth = 0, max_leaf = 0;
+      ASSERT_EQ(
+          std::sscanf(stats.c_str(), "build %*f ms, %zu nodes, %zu leaves, depth %zu, max leaf %zu",
+                      &nodes, &leaves, &depth, &max_leaf),
+          4)
+          << stats;
+      EXPECT_EQ(nodes, 2 * leaves - 1) << builder;
+      EXPECT_GE(leaves * max_leaf, m.triangles) << builder;
+      EXPECT_GE(depth, 1u) << builder;
+      EXPECT_LE(depth, leaves) << builder;
+    }
+  }
 }
 
 TEST(CliInfo, NanVerticesAreReportedWithACount) {
   const ScratchDir dir;
-  const std::string mesh =
-      dir.write("nan.off", "OFF\n4 2 0\n0 0 0\n1 0 0\n0 1 0\nnan 0 0\n3 0 1 2\n3 0 1 3\n");
+  // 7 vertices, 3 of them NaN; of 6 triangles, 4 use one of those.
+  const std::string mesh = dir.write("nan.off",
+                                     "OFF\n7 6 0\n0 0 0\n1 0 0\n0 1 0\nnan 0 0\n1 1 0\n"
+                                     "0 nan 0\n0 0 nan\n3 0 1 2\n3 0 1 3\n3 1 4 2\n3 3 5 6\n"
+                                     "3 2 5 4\n3 6 1 2\n");
   const CliResult r = run_cli("info --mesh '" + mesh + "'");
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("warning: 1 vertices with NaN or infinite coordinates rejected (1 "
+  EXPECT_NE(r.err.find("warning: 3 vertices with NaN or infinite coordinates rejected (4 "
                        "triangles"),
             std::string::npos)
       << r.err;
+  EXPECT_EQ(info_value(r.out, "non-finite vertices"), "3") << r.out;
+  EXPECT_EQ(info_value(r.out, "triangles"), "6") << r.out;
+  // The bounds are those of the finite vertices.
+  double lo[3], hi[3];
+  ASSERT_TRUE(parse_bounds(info_value(r.out, "bounds"), lo, hi)) << r.out;
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_EQ(lo[a], 0) << a;
+    EXPECT_EQ(hi[a], a < 2 ? 1 : 0) << a;
+  }
 }
 
 // Every file of CGAL's collection either loads or is refused with status 2; nothing crashes.

@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <random>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "sketch/bvh.h"
@@ -65,20 +68,94 @@ std::vector<Ray> random_rays(int n, unsigned seed) {
   return rays;
 }
 
-/// Rays from one eye through the grid's vertices and edges: ties between neighbours.
-std::vector<Ray> edge_rays(const TriangleMesh& g, int n, unsigned seed) {
+/// A ray from an eye at a point of an edge shared by two triangles, or at one of the edge's
+/// vertices, and what it aims at.
+struct AimedRay {
+  Ray ray;
+  Vec3f target;
+  std::uint32_t a, b;                      ///< the edge's vertices (a is the vertex aimed at)
+  std::array<std::uint32_t, 2> triangles;  ///< the two triangles that share the edge
+  bool at_vertex;
+};
+
+/// Rays from `eye` at edges of `mesh` shared by exactly two triangles that both face the eye
+/// (at more than 6 degrees), so that the edge is no silhouette and nothing of the mesh hides it:
+/// each ray meets both neighbours at its target, or one of them within rounding of it (ties
+/// between neighbours). Every fourth ray aims at a vertex all of whose edges are such edges.
+std::vector<AimedRay> edge_rays(const TriangleMesh& mesh, const Vec3f& eye, int n, unsigned seed) {
+  using Edge = std::pair<std::uint32_t, std::uint32_t>;
+  std::map<Edge, std::vector<std::uint32_t>> sharing;
+  for (std::uint32_t k = 0; k < mesh.triangle_count(); ++k)
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t a = mesh.triangles[k][e], b = mesh.triangles[k][(e + 1) % 3];
+      sharing[{std::min(a, b), std::max(a, b)}].push_back(k);
+    }
+  const auto faces_eye = [&](std::uint32_t k) {
+    const auto& t = mesh.triangles[k];
+    const Vec3d p0(mesh.positions[t[0]]), p1(mesh.positions[t[1]]), p2(mesh.positions[t[2]]);
+    return dot(normalize(cross(p1 - p0, p2 - p0)), normalize(Vec3d(eye) - p0)) > 0.1;
+  };
+  std::vector<std::pair<Edge, std::array<std::uint32_t, 2>>> edges;
+  std::vector<int> good_edges(mesh.positions.size(), 0), all_edges(mesh.positions.size(), 0);
+  for (const auto& [edge, tris] : sharing) {
+    const bool good = tris.size() == 2 && faces_eye(tris[0]) && faces_eye(tris[1]);
+    for (const std::uint32_t v : {edge.first, edge.second}) {
+      ++all_edges[v];
+      good_edges[v] += good;
+    }
+    if (good) edges.push_back({edge, {tris[0], tris[1]}});
+  }
+  std::vector<AimedRay> rays;
+  if (edges.empty()) return rays;
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(0, 1);
-  std::vector<Ray> rays;
-  const Vec3f eye{0.3f, 0.6f, 1.5f};
+  std::uniform_real_distribution<float> u(0.05f, 0.95f);
   while (static_cast<int>(rays.size()) < n) {
-    const auto& tri = g.triangles[rng() % g.triangles.size()];
-    const int e = static_cast<int>(rng() % 3);
-    const Vec3f a = g.positions[tri[e]], b = g.positions[tri[(e + 1) % 3]];
-    const Vec3f target = (rays.size() % 4 == 0) ? a : a + (b - a) * u(rng);
-    rays.push_back({eye, target - eye});
+    const auto& [edge, tris] = edges[rng() % edges.size()];
+    const bool swap = rng() % 2 == 1;
+    const std::uint32_t a = swap ? edge.second : edge.first, b = swap ? edge.first : edge.second;
+    const bool at_vertex = rays.size() % 4 == 0;
+    if (at_vertex && good_edges[a] != all_edges[a]) continue;
+    const Vec3f pa = mesh.positions[a], pb = mesh.positions[b];
+    const Vec3f target = at_vertex ? pa : pa + (pb - pa) * u(rng);
+    rays.push_back({{eye, target - eye}, target, a, b, tris, at_vertex});
   }
   return rays;
+}
+
+std::vector<Ray> just_rays(const std::vector<AimedRay>& aimed) {
+  std::vector<Ray> out;
+  for (const AimedRay& r : aimed)
+    out.push_back(r.ray);
+  return out;
+}
+
+/// The aimed rays really meet the mesh at their targets: brute force finds the closest hit there
+/// (within float rounding of the target), on a triangle that contains the aimed edge (or vertex).
+/// A miss is a leak through a shared edge or vertex. Returns how many rays meet both neighbours.
+int expect_on_their_targets(const TriangleMesh& mesh, const std::vector<AimedRay>& rays) {
+  int both = 0;
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const AimedRay& r = rays[i];
+    const auto hit = closest_hit_brute_force(mesh, r.ray);
+    EXPECT_TRUE(hit) << "aimed ray " << i << " leaks";
+    if (!hit) continue;
+    const Vec3f p = r.ray.origin + r.ray.direction * hit->t;
+    EXPECT_LT(length(Vec3d(p) - Vec3d(r.target)), 1e-5) << "aimed ray " << i << " lands elsewhere";
+    const auto& t = mesh.triangles[hit->triangle];
+    const auto has = [&](std::uint32_t v) { return t[0] == v || t[1] == v || t[2] == v; };
+    EXPECT_TRUE(has(r.a) && (r.at_vertex || has(r.b)))
+        << "aimed ray " << i << " lands on triangle " << hit->triangle << ", not at its edge";
+    const WatertightRay wr(r.ray);
+    int met = 0;
+    for (const std::uint32_t k : r.triangles) {
+      const auto& n = mesh.triangles[k];
+      TriangleHit h;
+      met += intersect_watertight(wr, mesh.positions[n[0]], mesh.positions[n[1]],
+                                  mesh.positions[n[2]], r.ray.t_min, r.ray.t_max, h);
+    }
+    both += met == 2;
+  }
+  return both;
 }
 
 TEST(WideBvh, CollapsedTreeHoldsEveryLeafOnce) {
@@ -173,7 +250,12 @@ TEST(WideBvh, WideEqualsBinaryEqualsBruteForceOnRandomRays) {
 TEST(WideBvh, EdgeAimedRaysNeverLeakAndTieTheSameWay) {
   const TriangleMesh g = grid(40);
   const MeshBvh mb(g);
-  const auto rays = edge_rays(g, 20000, 3);
+  const auto aimed = edge_rays(g, {0.3f, 0.6f, 1.5f}, 20000, 3);
+  // Every ray meets the grid at its target on a neighbour of its edge, and a good share meets
+  // both neighbours there: those are the ties the lowest id must win.
+  const int both = expect_on_their_targets(g, aimed);
+  EXPECT_GT(both, 10000) << "rays meeting both neighbours of their edge";
+  const auto rays = just_rays(aimed);
   for (int i = 0; i < static_cast<int>(rays.size()); ++i) {
     const auto brute = closest_hit_brute_force(g, rays[i]);
     expect_same(mb.closest_hit(rays[i]), brute, i);
@@ -205,7 +287,8 @@ TEST(StrokeCaster, EqualsPlainClosestHitAsDoesTheStream) {
   const TriangleMesh g = grid(48);
   for (const TriangleMesh* mesh : {&sphere, &g}) {
     const MeshBvh mb(*mesh);
-    // A stroke: one eye, directions along a smooth curve, plus edge-aimed samples mixed in.
+    // A stroke: one eye, directions along a smooth curve, plus samples from the same eye aimed at
+    // this mesh's shared edges and vertices mixed in.
     std::vector<Ray> rays;
     const Vec3f eye{0.2f, 0.4f, 2.5f};
     for (int i = 0; i < 3000; ++i) {
@@ -213,8 +296,10 @@ TEST(StrokeCaster, EqualsPlainClosestHitAsDoesTheStream) {
       const Vec3f target{0.5f * std::sin(3 * s) + 0.4f, 0.5f * std::cos(2 * s) + 0.5f, 0};
       rays.push_back({eye, target - eye});
     }
-    for (const Ray& r : edge_rays(g, 2000, 9))
-      rays.push_back({eye, r.direction});
+    const auto aimed = edge_rays(*mesh, eye, 2000, 9);
+    EXPECT_GT(expect_on_their_targets(*mesh, aimed), 200) << "rays meeting both neighbours";
+    for (const Ray& r : just_rays(aimed))
+      rays.push_back(r);
     for (const Ray& r : random_rays(1000, 21))
       rays.push_back(r);  // no shared origin
 
@@ -324,8 +409,12 @@ TEST(MeshBvh, PacketsEqualOneByOneWhateverTheRays) {
       rays.push_back({eye, target - eye});
       if (i % 11 == 0) rays.push_back(others[i / 11]);
     }
-    for (const Ray& r : edge_rays(g, 2000, 4))
-      rays.push_back(r);
+    if (mesh != &soup) {  // the soup shares no edges
+      const auto aimed = edge_rays(*mesh, {0.3f, 0.6f, 1.5f}, 2000, 4);
+      EXPECT_GT(expect_on_their_targets(*mesh, aimed), 200) << "rays meeting both neighbours";
+      for (const Ray& r : just_rays(aimed))
+        rays.push_back(r);
+    }
 
     std::vector<std::optional<MeshHit>> out(rays.size());
     mb.closest_hits_coherent(rays, out);

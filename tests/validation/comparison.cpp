@@ -103,6 +103,8 @@ Figures& Figures::operator+=(const Figures& o) {
   ties += o.ties;
   t_errors += o.t_errors;
   cgal_wrong += o.cgal_wrong;
+  crossing += o.crossing;
+  crossing_disagreements += o.crossing_disagreements;
   max_rel_dt = std::max(max_rel_dt, o.max_rel_dt);
   max_rel_dt_all = std::max(max_rel_dt_all, o.max_rel_dt_all);
   sketch_ms += o.sketch_ms;
@@ -110,6 +112,65 @@ Figures& Figures::operator+=(const Figures& o) {
   for (const auto& r : o.reproducers)
     if (reproducers.size() < kMaxReproducers) reproducers.push_back(r);
   return *this;
+}
+
+std::vector<bool> crossing_at_target(const TriangleMesh& mesh, const RaySet& set) {
+  std::vector<bool> out(set.rays.size(), false);
+  const auto& p = mesh.positions;
+  if (set.kind == RayKind::edge) {
+    for (std::size_t i = 0; i < set.rays.size(); ++i) {
+      if (set.edge_uses[i] != 2) continue;
+      const auto [ea, eb] = set.edge_vertices[i];
+      const auto third = [&](std::uint32_t k) {
+        for (std::uint32_t v : mesh.triangles[k])
+          if (v != ea && v != eb) return p[v];
+        return p[mesh.triangles[k][0]];
+      };
+      const auto [t0, t1] = set.neighbours[i];
+      out[i] = ExactReference::opposite_sides(set.rays[i], p[ea], p[eb], third(t0), third(t1));
+    }
+  } else if (set.kind == RayKind::vertex) {
+    std::vector<std::vector<std::uint32_t>> around(p.size());
+    std::vector<bool> aimed(p.size(), false);
+    for (std::uint32_t v : set.target_vertex)
+      aimed[v] = true;
+    for (std::uint32_t k = 0; k < mesh.triangle_count(); ++k)
+      if (triangle_usable(mesh, k))
+        for (std::uint32_t v : mesh.triangles[k])
+          if (aimed[v]) around[v].push_back(k);
+    // Closed umbrellas: each other vertex of the triangles around v is in exactly two of them.
+    std::vector<bool> closed(p.size(), false);
+    for (std::uint32_t v = 0; v < p.size(); ++v) {
+      if (!aimed[v] || around[v].size() < 3) continue;
+      std::vector<std::uint32_t> others;
+      for (std::uint32_t k : around[v])
+        for (std::uint32_t w : mesh.triangles[k])
+          if (w != v) others.push_back(w);
+      std::sort(others.begin(), others.end());
+      bool ok = true;
+      for (std::size_t j = 0; j < others.size() && ok; j += 2)
+        ok = j + 1 < others.size() && others[j] == others[j + 1] &&
+             (j + 2 >= others.size() || others[j + 2] != others[j]);
+      closed[v] = ok;
+    }
+    for (std::size_t i = 0; i < set.rays.size(); ++i) {
+      const std::uint32_t v = set.target_vertex[i];
+      if (!closed[v]) continue;
+      int side = 0;
+      bool same = true;
+      for (std::uint32_t k : around[v]) {
+        const auto& t = mesh.triangles[k];
+        const int o = ExactReference::orientation(set.rays[i].origin, p[t[0]], p[t[1]], p[t[2]]);
+        if (o == 0 || (side != 0 && o != side)) {
+          same = false;
+          break;
+        }
+        side = o;
+      }
+      out[i] = same;
+    }
+  }
+  return out;
 }
 
 Figures compare(const std::string& mesh_name, const std::string& builder, const MeshBvh& bvh,
@@ -143,10 +204,12 @@ Figures compare(const std::string& mesh_name, const std::string& engine, const T
     theirs[i] = ref.first_intersection(set.rays[i]);
   f.cgal_ms = ms_since(start);
 
+  const std::vector<bool> crossing = crossing_at_target(mesh, set);
   for (std::size_t i = 0; i < set.rays.size(); ++i) {
     const Ray& ray = set.rays[i];
     const auto& s = ours[i];
     const auto& c = theirs[i];
+    const std::size_t disagreements_before = f.disagreements();
     const double dlen = length(Vec3d(ray.direction));
     const double distance =
         s ? double(s->t) * dlen : (c ? c->t * dlen : far_distance(center, radius, ray));
@@ -190,6 +253,11 @@ Figures compare(const std::string& mesh_name, const std::string& engine, const T
         ++f.false_misses;
         note(f.reproducers, f.mesh + " false miss", ray);
       }
+    }
+
+    if (crossing[i]) {
+      ++f.crossing;
+      if (f.disagreements() != disagreements_before) ++f.crossing_disagreements;
     }
 
     if (s && c) {
@@ -238,22 +306,25 @@ void print_figures_header() {
       "disagreement within rounding; terr = t errors; ties = other triangle, same point; cgalx = "
       "CGAL first_intersection contradicted; dt/t = max relative t difference with CGAL, same "
       "triangle, well-conditioned (all: every hit); thru = aimed rays meeting their target "
-      "exactly. Rules: tests/validation/comparison.h\n");
+      "exactly; xing = aimed rays crossing the surface at their target (the others only touch "
+      "it); xdis = disagreements among those. Rules: tests/validation/comparison.h\n");
   std::printf(
       "%-20s %-6s %-6s %7s %7s %9s %5s %5s %5s %5s %5s %5s %5s %5s %5s %5s %8s %8s %6s "
-      "%7s %7s\n",
+      "%7s %7s %6s %5s\n",
       "mesh", "bvh", "kind", "rays", "hits", "agree%", "fmiss", "fhit", "graze", "tjunc", "wrtri",
-      "nearr", "ngraz", "terr", "ties", "cgalx", "dt/t", "dt/t all", "thru", "sk_ms", "cgal_ms");
+      "nearr", "ngraz", "terr", "ties", "cgalx", "dt/t", "dt/t all", "thru", "sk_ms", "cgal_ms",
+      "xing", "xdis");
 }
 
 void print_figures(const Figures& f) {
   std::printf(
       "%-20s %-6s %-6s %7zu %7zu %9.5f %5zu %5zu %5zu %5zu %5zu %5zu %5zu %5zu %5zu "
-      "%5zu %8.1e %8.1e %6zu %7.1f %7.1f\n",
+      "%5zu %8.1e %8.1e %6zu %7.1f %7.1f %6zu %5zu\n",
       f.mesh.c_str(), f.builder.c_str(), to_string(f.kind), f.rays, f.sketch_hits,
       f.agreement_percent(), f.false_misses, f.false_hits, f.grazing, f.tjunction, f.wrong_triangle,
       f.nearer_missed, f.nearer_grazing, f.t_errors, f.ties, f.cgal_wrong, f.max_rel_dt,
-      f.max_rel_dt_all, f.exact_through, f.sketch_ms, f.cgal_ms);
+      f.max_rel_dt_all, f.exact_through, f.sketch_ms, f.cgal_ms, f.crossing,
+      f.crossing_disagreements);
   for (const auto& r : f.reproducers)
     std::printf("    reproducer: %s\n", r.c_str());
   std::fflush(stdout);

@@ -70,8 +70,12 @@ struct Figures {
   std::size_t ties = 0;            ///< different triangles at the same depth
   std::size_t t_errors = 0;        ///< same triangle, t error beyond the tolerance
   std::size_t cgal_wrong = 0;      ///< CGAL's first_intersection contradicts the exact answer
-  double max_rel_dt = 0;           ///< |dt|/t, same triangle, well conditioned (see above)
-  double max_rel_dt_all = 0;       ///< |dt|/t, same triangle, all hits
+  /// Edge and vertex rays: how many cross the surface at their target (crossing_at_target), and
+  /// how many of those disagree with the exact answer (any of the four kinds above).
+  std::size_t crossing = 0;
+  std::size_t crossing_disagreements = 0;
+  double max_rel_dt = 0;      ///< |dt|/t, same triangle, well conditioned (see above)
+  double max_rel_dt_all = 0;  ///< |dt|/t, same triangle, all hits
   double sketch_ms = 0;
   double cgal_ms = 0;
   std::vector<std::string> reproducers;  ///< the first few errors, as hex-float rays
@@ -82,6 +86,19 @@ struct Figures {
   }
   Figures& operator+=(const Figures& o);
 };
+
+/// Per ray of an edge or vertex set (all false for other kinds): does the ray cross the surface
+/// at its target, so that every ray within rounding of it meets the surface there too? Decided
+/// with exact orientations:
+/// * an edge ray: exactly two usable triangles contain the edge, and their third vertices lie
+///   strictly on opposite sides of the plane through the ray origin and the edge;
+/// * a vertex ray: the usable triangles around the vertex close up (each of their edges at the
+///   vertex is in exactly two of them), and the origin sees every one of them strictly from the
+///   same side; their projections from the origin then wind around the vertex and cover a
+///   neighbourhood of it.
+/// The other aimed rays only touch the surface at their target (a silhouette, a rim, a fold, a
+/// non-manifold or inconsistently wound feature): whether they meet it is decided by rounding.
+std::vector<bool> crossing_at_target(const TriangleMesh& mesh, const RaySet& set);
 
 /// Any closest-hit engine over `mesh`: sketch's BVH, or a deliberately leaky one to show that
 /// the rules catch it.

@@ -195,4 +195,15 @@ bool ExactReference::opposite_sides(const Ray& ray, const Vec3f& a, const Vec3f&
   return s0 != CGAL::COPLANAR && s1 != CGAL::COPLANAR && s0 != s1;
 }
 
+int ExactReference::orientation(const Vec3f& o, const Vec3f& a, const Vec3f& b, const Vec3f& c) {
+  switch (CGAL::orientation(to_point(o), to_point(a), to_point(b), to_point(c))) {
+    case CGAL::POSITIVE:
+      return 1;
+    case CGAL::NEGATIVE:
+      return -1;
+    default:
+      return 0;
+  }
+}
+
 }  // namespace sketch::validation

@@ -70,6 +70,10 @@ class ExactReference {
   static bool opposite_sides(const Ray& ray, const Vec3f& a, const Vec3f& b, const Vec3f& c0,
                              const Vec3f& c1);
 
+  /// Exactly: the orientation of the tetrahedron (o, a, b, c): +1, -1, or 0 when coplanar. For
+  /// a triangle (a, b, c) seen from o, the sign says which of its faces o sees.
+  static int orientation(const Vec3f& o, const Vec3f& a, const Vec3f& b, const Vec3f& c);
+
   std::size_t usable_triangles() const;
 
  private:

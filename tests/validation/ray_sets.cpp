@@ -134,7 +134,9 @@ std::vector<SharedEdge> shared_edges(const TriangleMesh& mesh) {
     std::size_t j = i + 1;
     while (j < all.size() && all[j].a == all[i].a && all[j].b == all[i].b)
       ++j;
-    if (j - i >= 2) edges.push_back({all[i].a, all[i].b, {all[i].tri, all[i + 1].tri}});
+    if (j - i >= 2)
+      edges.push_back(
+          {all[i].a, all[i].b, {all[i].tri, all[i + 1].tri}, static_cast<std::uint32_t>(j - i)});
     i = j;
   }
   return edges;
@@ -218,6 +220,7 @@ RaySet edge_rays(const TriangleMesh& mesh, const std::vector<SharedEdge>& edges,
     set.rays.push_back(ray);
     set.neighbours.push_back(e.t);
     set.edge_vertices.push_back({e.a, e.b});
+    set.edge_uses.push_back(e.uses);
   }
   return set;
 }
@@ -250,6 +253,7 @@ RaySet vertex_rays(const TriangleMesh& mesh, std::size_t count, std::uint64_t se
     if (ray.direction == Vec3f{}) continue;
     set.exact_through += exact ? 1 : 0;
     set.rays.push_back(ray);
+    set.target_vertex.push_back(v);
   }
   return set;
 }

@@ -19,6 +19,7 @@ const char* to_string(RayKind kind);
 struct SharedEdge {
   std::uint32_t a, b;              ///< vertex ids
   std::array<std::uint32_t, 2> t;  ///< two triangles that contain the edge
+  std::uint32_t uses = 2;          ///< how many usable triangles contain it (2: manifold)
 };
 /// All edges shared by two or more usable triangles, in a deterministic order.
 std::vector<SharedEdge> shared_edges(const TriangleMesh& mesh);
@@ -30,6 +31,10 @@ struct RaySet {
   std::vector<std::array<std::uint32_t, 2>> neighbours;
   /// Edge rays only: the aimed edge's vertices (a, b), per ray.
   std::vector<std::array<std::uint32_t, 2>> edge_vertices;
+  /// Edge rays only: how many usable triangles contain the aimed edge, per ray.
+  std::vector<std::uint32_t> edge_uses;
+  /// Vertex rays only: the aimed vertex, per ray.
+  std::vector<std::uint32_t> target_vertex;
   /// Edge and vertex rays: how many pass exactly through their float target (o + 1 d = target
   /// with no rounding), the others pass within rounding of it.
   std::size_t exact_through = 0;

@@ -45,8 +45,26 @@ void describe(const NamedMesh& m, const ExactReference& ref) {
               report.warning().empty() ? "" : "; ", report.warning().c_str());
 }
 
-/// Asserts the requirements on one row of figures.
-void check(const Figures& f) {
+/// Disagreements with the exact answer among the aimed rays that only touch the surface at
+/// their target (see crossing_at_target).
+std::size_t touching_disagreements(const Figures& f) {
+  return f.disagreements() - f.crossing_disagreements;
+}
+
+/// The bound on the grazing and t-junction buckets of aimed rays. A ray that crosses the surface
+/// at its target is met there by every ray within rounding of it, so a watertight engine must
+/// agree with the exact answer on all of them: none of those may graze. A ray that only touches
+/// the surface (a silhouette, rim or fold seen edge-on) is decided by rounding: the watertight
+/// test counts edges and vertices as inside, and the roundings of the sheared vertices tip a
+/// touching ray either way with no preferred side, so a sound engine disagrees with the exact
+/// answer on fewer than half of those (at most 23% here, on icosahedron vertices and tetrahedron
+/// edges). An engine that leaves edges and vertices out, like Cramer's rule, disagrees on nearly
+/// all of them (98% and more on the cube, see RulesCatchTheLeakyCramerEngine).
+constexpr double kMaxTouchingDisagreement = 0.5;
+
+/// Asserts the requirements on one row of figures. `skipped_triangles`: the mesh has degenerate
+/// triangles that are left out (sketch never hits them).
+void check(const Figures& f, bool skipped_triangles) {
   SCOPED_TRACE(f.mesh + " " + f.builder + " " + to_string(f.kind));
   EXPECT_EQ(f.wrong_triangle, 0u) << "sketch reported a triangle the ray does not meet";
   EXPECT_EQ(f.nearer_missed, 0u) << "sketch missed a nearer hit that CGAL found";
@@ -58,6 +76,19 @@ void check(const Figures& f) {
   EXPECT_EQ(f.false_hits, 0u) << "the ray really misses (robustly) but sketch hits";
   if (f.kind == RayKind::random || f.kind == RayKind::stroke) {
     EXPECT_GE(f.agreement_percent(), 99.99) << "hit/miss agreement with exact predicates";
+  } else {
+    EXPECT_EQ(f.crossing_disagreements, 0u)
+        << "an aimed ray that crosses the surface at its target disagrees with the exact answer";
+    const std::size_t touching = f.rays - f.crossing;
+    EXPECT_LE(double(touching_disagreements(f)), kMaxTouchingDisagreement * double(touching))
+        << "grazing " << f.grazing << " + t-junction " << f.tjunction << " of " << touching
+        << " aimed rays that only touch the surface";
+  }
+  // A miss at a t-junction needs a vertex lying on another triangle's edge. In these meshes
+  // (CGAL's collection and the synthetic ones) that happens only where degenerate triangles are
+  // skipped and leave a gap of zero width (degtri_sliding); anywhere else it is a leak.
+  if (!skipped_triangles) {
+    EXPECT_EQ(f.tjunction, 0u) << "misses at t-junctions";
   }
 }
 
@@ -80,7 +111,7 @@ Figures validate_mesh_rays(const NamedMesh& m, const std::vector<BvhBuilder>& bu
     for (const RaySet& set : sets) {
       const Figures f = compare(m.name, builder_name(b), bvh, ref, set);
       print_figures(f);
-      check(f);
+      check(f, ref.usable_triangles() < m.mesh.triangle_count());
       total += f;
     }
   }
@@ -264,6 +295,7 @@ TEST(Validation, RulesCatchTheLeakyCramerEngine) {
   meshes.push_back({"lattice_terrain_32", lattice_height_field(32, {0, 0, 0}, 11)});
   meshes.push_back(cgal_mesh("cube"));
   Figures total;
+  std::size_t cube_touching = 0, cube_touching_disagreements = 0;
   for (const NamedMesh& m : meshes) {
     const ExactReference ref(m.mesh);
     const auto engine = [&m](const Ray& r) { return cramer_closest_hit(m.mesh, r); };
@@ -272,10 +304,17 @@ TEST(Validation, RulesCatchTheLeakyCramerEngine) {
       const Figures f = compare(m.name, "cramer", m.mesh, engine, ref, set);
       print_figures(f);
       total += f;
+      if (m.name == "cube") {
+        cube_touching += f.rays - f.crossing;
+        cube_touching_disagreements += touching_disagreements(f);
+      }
     }
   }
   EXPECT_GT(total.false_misses, 0u);
   EXPECT_GT(total.nearer_missed, 0u);
+  // And the bound on the grazing bucket: Cramer's rule leaves edges and vertices out, so it
+  // disagrees on nearly every aimed ray that only touches the cube.
+  EXPECT_GT(double(cube_touching_disagreements), kMaxTouchingDisagreement * double(cube_touching));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 # sketch3d-cli project / fit / export as a user runs them, and the VTP export read back by VTK.
 add_executable(sketch_cli_strokes_tests strokes_cli_test.cpp georeferenced_test.cpp
+  project_bench_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../cli_runner.cpp)
 target_include_directories(sketch_cli_strokes_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 find_package(nlohmann_json 3 REQUIRED)  # to read the .mrk.json export back

@@ -6,7 +6,11 @@
 #include <sstream>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
+#include "../../unit/strokes/curve_reference.h"
 #include "cli_runner.h"
+#include "sketch/document.h"
 
 namespace sketch::testing {
 namespace {
@@ -40,6 +44,19 @@ std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
     rows.push_back(cells);
   }
   return rows;
+}
+
+/// The numbers of the ASCII DataArray named `name` in a VTP file written as text.
+std::vector<double> vtp_array(const std::string& text, const std::string& name) {
+  const auto at = text.find("Name=\"" + name + "\"");
+  if (at == std::string::npos) return {};
+  const auto begin = text.find('>', at) + 1;
+  const auto end = text.find("</DataArray>", begin);
+  std::istringstream in(text.substr(begin, end - begin));
+  std::vector<double> out;
+  for (double v; in >> v;)
+    out.push_back(v);
+  return out;
 }
 
 // The contract's perspective ray for the camera above, and where it meets z = h.
@@ -150,11 +167,116 @@ TEST(CliProject, DocumentThenFitThenExportEveryFormat) {
     const CliResult e =
         run_cli("export '" + fine + "' --format " + format + " --out '" + out + "'");
     ASSERT_EQ(e.status, 0) << format << ": " << e.err;
-    EXPECT_GT(read_text(out).size(), 100u) << format;
   }
-  EXPECT_NE(read_text(in.dir.file("curve.mrk.json")).find("\"coordinateSystem\": \"LPS\""),
-            std::string::npos);
-  EXPECT_NE(read_text(in.dir.file("curve.obj")).find("\nl "), std::string::npos);
+  // Each export holds the curves of the document it was made from: read back here and compared
+  // with the document's Bézier segments evaluated by the test (curve_reference.h).
+  const Document exported = load_document(fine);
+  ASSERT_EQ(exported.strokes.size(), 1u);
+  const DrawnStroke& stroke = exported.strokes[0];
+  ASSERT_GT(stroke.curve.segments.size(), 1u);
+  const auto pieces = reference_curve_points(stroke.curve);
+  ASSERT_FALSE(pieces.empty());
+  std::size_t expected_points = 0;
+  for (const auto& piece : pieces)
+    expected_points += piece.size();
+  ASSERT_EQ(expected_points, reference_point_count(stroke.curve));
+  {
+    SCOPED_TRACE("csv");
+    const auto rows = csv_rows(read_text(in.dir.file("curve.csv")));
+    ASSERT_EQ(rows.size(), expected_points + 1);
+    EXPECT_EQ(rows[0],
+              (std::vector<std::string>{"stroke", "piece", "index", "x", "y", "z", "width",
+                                        "pressure", "arc_length", "surface", "triangle", "label"}));
+    std::size_t row = 1;
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+      for (std::size_t i = 0; i < pieces[k].size(); ++i, ++row) {
+        const auto& r = rows[row];
+        ASSERT_EQ(r.size(), 12u) << row;
+        EXPECT_EQ(r[0], "0");
+        EXPECT_EQ(r[1], std::to_string(k));
+        EXPECT_EQ(r[2], std::to_string(i));
+        EXPECT_TRUE(
+            same_point({std::stod(r[3]), std::stod(r[4]), std::stod(r[5])}, pieces[k][i].position))
+            << row;
+        EXPECT_NEAR(std::stod(r[6]), stroke.width * pieces[k][i].pressure, 1e-12) << row;
+        EXPECT_EQ(r[11], "\"ridge\"");
+      }
+  }
+  {
+    SCOPED_TRACE("obj");
+    std::vector<Vec3d> v;
+    std::vector<std::vector<std::size_t>> lines;
+    std::istringstream text(read_text(in.dir.file("curve.obj")));
+    for (std::string line; std::getline(text, line);) {
+      std::istringstream l(line);
+      std::string tag;
+      l >> tag;
+      if (tag == "v") {
+        Vec3d p;
+        ASSERT_TRUE(l >> p.x >> p.y >> p.z) << line;
+        v.push_back(p);
+      } else if (tag == "l") {
+        lines.emplace_back();
+        for (std::size_t i; l >> i;)
+          lines.back().push_back(i);
+      } else if (tag == "o") {
+        EXPECT_EQ(line, "o stroke_0_ridge");
+      }
+    }
+    EXPECT_EQ(v.size(), expected_points);
+    ASSERT_EQ(lines.size(), pieces.size());
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      ASSERT_EQ(lines[k].size(), pieces[k].size());
+      for (std::size_t i = 0; i < pieces[k].size(); ++i) {
+        ASSERT_TRUE(lines[k][i] >= 1 && lines[k][i] <= v.size());
+        EXPECT_TRUE(same_point(v[lines[k][i] - 1], pieces[k][i].position)) << k << " " << i;
+      }
+    }
+  }
+  {
+    SCOPED_TRACE("vtp");
+    const std::string text = read_text(in.dir.file("curve.vtp"));
+    EXPECT_EQ(text.rfind("<?xml", 0), 0u);
+    EXPECT_NE(text.find("NumberOfPoints=\"" + std::to_string(expected_points) + "\""),
+              std::string::npos);
+    EXPECT_NE(text.find("NumberOfLines=\"" + std::to_string(pieces.size()) + "\""),
+              std::string::npos);
+    const std::vector<double> xyz = vtp_array(text, "Points");
+    const std::vector<double> connectivity = vtp_array(text, "connectivity");
+    const std::vector<double> offsets = vtp_array(text, "offsets");
+    ASSERT_EQ(xyz.size(), 3 * expected_points);
+    ASSERT_EQ(connectivity.size(), expected_points);
+    ASSERT_EQ(offsets.size(), pieces.size());
+    std::size_t c = 0;
+    for (std::size_t k = 0; k < pieces.size(); ++k) {
+      EXPECT_EQ(offsets[k], double(c + pieces[k].size()));
+      for (std::size_t i = 0; i < pieces[k].size(); ++i, ++c) {
+        const auto id = static_cast<std::size_t>(connectivity[c]);
+        ASSERT_LT(id, expected_points);
+        EXPECT_TRUE(
+            same_point({xyz[3 * id], xyz[3 * id + 1], xyz[3 * id + 2]}, pieces[k][i].position))
+            << k << " " << i;
+      }
+    }
+  }
+  {
+    SCOPED_TRACE("mrk.json");
+    const auto m = nlohmann::json::parse(read_text(in.dir.file("curve.mrk.json")));
+    EXPECT_EQ(m["markups"].size(), pieces.size());
+    for (std::size_t k = 0; k < pieces.size() && k < m["markups"].size(); ++k) {
+      const auto& curve = m["markups"][k];
+      EXPECT_EQ(curve["type"], "Curve");
+      EXPECT_EQ(curve["coordinateSystem"], "LPS");
+      const auto& points = curve["controlPoints"];
+      ASSERT_EQ(points.size(), pieces[k].size());
+      for (std::size_t i = 0; i < pieces[k].size(); ++i) {
+        const auto& p = points[i]["position"];
+        EXPECT_TRUE(same_point({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()},
+                               pieces[k][i].position))
+            << k << " " << i;
+      }
+    }
+  }
   // The format from the file name.
   const CliResult byname =
       run_cli("export '" + fine + "' --out '" + in.dir.file("x.vtp").string() + "'");

@@ -13,7 +13,9 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <vector>
 
+#include "../../unit/strokes/curve_reference.h"
 #include "sketch/exports.h"
 
 namespace sketch {
@@ -51,14 +53,17 @@ TEST(VtpExport, LoadsInVtkXmlPolyDataReader) {
   EXPECT_EQ(reader->GetErrorCode(), 0u);
   vtkPolyData* poly = reader->GetOutput();
   ASSERT_NE(poly, nullptr);
-  std::size_t expected_points = 0, expected_lines = 0;
-  for (const auto& s : doc.strokes)
-    for (std::size_t n : s.curve.piece_segments) {
-      expected_points += n * 8 + 1;
-      ++expected_lines;
-    }
+  // The points and lines of the contract (docs/strokes.md: 8 steps per Bézier segment plus the
+  // end of each piece), evaluated by the test from the control points.
+  std::vector<std::vector<testing::ReferencePoint>> pieces;
+  std::size_t expected_points = 0;
+  for (const auto& s : doc.strokes) {
+    for (auto& piece : testing::reference_curve_points(s.curve))
+      pieces.push_back(std::move(piece));
+    expected_points += testing::reference_point_count(s.curve);
+  }
   EXPECT_EQ(static_cast<std::size_t>(poly->GetNumberOfPoints()), expected_points);
-  EXPECT_EQ(static_cast<std::size_t>(poly->GetNumberOfLines()), expected_lines);
+  ASSERT_EQ(static_cast<std::size_t>(poly->GetNumberOfLines()), pieces.size());
   for (const char* name : {"width", "pressure", "arc_length", "triangle_id", "surface", "stroke"})
     EXPECT_NE(poly->GetPointData()->GetArray(name), nullptr) << name;
   auto* labels = vtkStringArray::SafeDownCast(poly->GetFieldData()->GetAbstractArray("label"));
@@ -66,13 +71,24 @@ TEST(VtpExport, LoadsInVtkXmlPolyDataReader) {
   ASSERT_EQ(labels->GetNumberOfValues(), 2);
   EXPECT_EQ(labels->GetValue(0), "first");
   EXPECT_EQ(labels->GetValue(1), "second <&> stroke");
-  // Points are where the curve is, and the triangle ids are the mesh's.
-  const auto first =
-      evaluate_curve(doc.strokes[0].curve, doc.strokes[0].projection, doc.strokes[0].width);
-  double p[3];
-  poly->GetPoint(3, p);
-  EXPECT_DOUBLE_EQ(p[0], first[0][3].position.x);
-  EXPECT_DOUBLE_EQ(p[2], first[0][3].position.z);
+  // Each line runs through its piece's points, in order, where the curve is.
+  vtkDataArray* pressure = poly->GetPointData()->GetArray("pressure");
+  ASSERT_NE(pressure, nullptr);
+  vtkNew<vtkIdList> ids;
+  poly->GetLines()->InitTraversal();
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    ASSERT_TRUE(poly->GetLines()->GetNextCell(ids)) << "line " << k;
+    ASSERT_EQ(static_cast<std::size_t>(ids->GetNumberOfIds()), pieces[k].size()) << "line " << k;
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i) {
+      double p[3];
+      poly->GetPoint(ids->GetId(i), p);
+      const testing::ReferencePoint& want = pieces[k][static_cast<std::size_t>(i)];
+      EXPECT_TRUE(testing::same_point({p[0], p[1], p[2]}, want.position))
+          << "line " << k << " point " << i;
+      EXPECT_NEAR(pressure->GetTuple1(ids->GetId(i)), want.pressure, 1e-12)
+          << "line " << k << " point " << i;
+    }
+  }
   vtkDataArray* tri = poly->GetPointData()->GetArray("triangle_id");
   for (vtkIdType i = 0; i < poly->GetNumberOfPoints(); ++i) {
     const double t = tri->GetTuple1(i);

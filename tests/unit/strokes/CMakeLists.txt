@@ -5,6 +5,7 @@ add_executable(sketch_strokes_tests
   fitting_test.cpp
   schema_check.cpp
   projection_test.cpp
+  sample_limit_test.cpp
   scene_test.cpp
   strokes_test_support.cpp
 )

@@ -245,7 +245,9 @@ TEST(Document, BadAndHostileDocumentsGiveClearErrors) {
       {doc_with(minimal_stroke("[[1,\"2\",1,0,0,0]]", "[null]", "[null]", "[]")),
        "strokes[0].samples[0][1]: expected a number, got a string"},
       {doc_with(minimal_stroke("[[1,2,1,0,0,NaN]]", "[null]", "[null]", "[]")), "not valid JSON"},
-      {doc_with(minimal_stroke("[[1,2,1,0,0,1e999]]", "[null]", "[null]", "[]")), ""},
+      // A number too large for a double: the message names the number and the overflow.
+      {doc_with(minimal_stroke("[[1,2,1,0,0,1e999]]", "[null]", "[null]", "[]")),
+       "overflow parsing '1e999'"},
       {doc_with(minimal_stroke("[[1,2,1,0,0]]", "[null]", "[null]", "[]")),
        "strokes[0].samples[0]: expected 6 elements"},
       {doc_with(minimal_stroke(huge, "[]", "[]", "[]")), "more than the limit"},
@@ -270,6 +272,7 @@ TEST(Document, BadAndHostileDocumentsGiveClearErrors) {
        "planes[0].normal: the normal is zero"},
   };
   for (const auto& [text, expected] : cases) {
+    ASSERT_FALSE(expected.empty()) << "every case names its message: " << text.substr(0, 200);
     const std::string path = folder.write("bad.sketch.json", text);
     try {
       load_document(path);

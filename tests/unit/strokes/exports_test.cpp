@@ -3,7 +3,10 @@
 #include <nlohmann/json.hpp>
 
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "curve_reference.h"
 #include "schema_check.h"
 #include "sketch/exports.h"
 #include "strokes_test_support.h"
@@ -79,6 +82,7 @@ Document two_stroke_document() {
     Stroke s;
     s.camera = c;
     s.samples = testing::wavy_samples(c, 200, 10 + 10 * k);
+    s.settings.tolerance_px = 0.05;  // a fine fit: several segments per piece
     DrawnStroke d = draw_stroke(scene, s);
     d.label = k ? "ridge, \"left\"" : "";
     doc.strokes.push_back(std::move(d));
@@ -86,26 +90,80 @@ Document two_stroke_document() {
   return doc;
 }
 
-TEST(Exports, CsvHasOneRowPerCurvePoint) {
-  const Document doc = two_stroke_document();
-  ASSERT_EQ(doc.strokes[0].projection.pieces.size(), 2u);  // the gap between the two meshes
-  std::ostringstream out;
-  write_csv(doc, out);
-  std::istringstream in(out.str());
+std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      cell += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (c == ',' && !quoted) {
+      cells.push_back(cell);
+      cell.clear();
+    } else {
+      cell += c;
+    }
+  }
+  cells.push_back(cell);
+  return cells;
+}
+
+/// The CSV of `doc` has one row per curve point of the contract (see curve_reference.h), at
+/// `steps` steps per segment, each where the test's own Bézier evaluation puts it.
+void expect_csv_rows(const Document& doc, const std::string& text, int steps) {
+  std::istringstream in(text);
   std::string line;
   std::getline(in, line);
   EXPECT_EQ(line, "stroke,piece,index,x,y,z,width,pressure,arc_length,surface,triangle,label");
-  std::size_t rows = 0, expected = 0;
+  std::vector<std::vector<std::string>> rows;
+  while (std::getline(in, line))
+    rows.push_back(csv_cells(line));
+  std::size_t expected = 0;
   for (const auto& s : doc.strokes)
-    for (std::size_t n : s.curve.piece_segments)
-      expected += n * 8 + 1;
-  bool quoted = false;
-  while (std::getline(in, line)) {
-    ++rows;
-    quoted = quoted || line.find("\"ridge, \"\"left\"\"\"") != std::string::npos;
+    expected += testing::reference_point_count(s.curve, steps);
+  ASSERT_EQ(rows.size(), expected) << steps << " steps per segment";
+  std::size_t row = 0;
+  for (std::size_t s = 0; s < doc.strokes.size(); ++s) {
+    const auto pieces = testing::reference_curve_points(doc.strokes[s].curve, steps);
+    for (std::size_t k = 0; k < pieces.size(); ++k)
+      for (std::size_t i = 0; i < pieces[k].size(); ++i, ++row) {
+        const auto& r = rows[row];
+        ASSERT_EQ(r.size(), 12u) << row;
+        EXPECT_EQ(r[0], std::to_string(s)) << row;
+        EXPECT_EQ(r[1], std::to_string(k)) << row;
+        EXPECT_EQ(r[2], std::to_string(i)) << row;
+        const Vec3d p{std::stod(r[3]), std::stod(r[4]), std::stod(r[5])};
+        EXPECT_TRUE(testing::same_point(p, pieces[k][i].position))
+            << "stroke " << s << " piece " << k << " point " << i;
+        EXPECT_NEAR(std::stod(r[7]), pieces[k][i].pressure, 1e-12) << row;
+        EXPECT_NEAR(std::stod(r[6]), doc.strokes[s].width * pieces[k][i].pressure, 1e-12) << row;
+        EXPECT_EQ(r[11], doc.strokes[s].label) << row;
+      }
   }
-  EXPECT_EQ(rows, expected);
-  EXPECT_TRUE(quoted);
+}
+
+TEST(Exports, CsvHasOneRowPerCurvePoint) {
+  const Document doc = two_stroke_document();
+  ASSERT_EQ(doc.strokes[0].projection.pieces.size(), 2u);  // the gap between the two meshes
+  // Pieces of several segments, so that the joints between segments are exported too.
+  for (const auto& s : doc.strokes)
+    for (const std::size_t n : s.curve.piece_segments)
+      EXPECT_GE(n, 2u);
+  // The default is the documented one.
+  std::ostringstream out;
+  write_csv(doc, out);
+  expect_csv_rows(doc, out.str(), testing::kDocumentedStepsPerSegment);
+  EXPECT_NE(out.str().find("\"ridge, \"\"left\"\"\""), std::string::npos) << "quoted label";
+  // And another number of steps is honoured.
+  ExportOptions coarse;
+  coarse.points_per_segment = 3;
+  std::ostringstream out3;
+  write_csv(doc, out3, coarse);
+  expect_csv_rows(doc, out3.str(), 3);
 }
 
 TEST(Exports, ObjHasOnePolylinePerPiece) {
@@ -113,22 +171,47 @@ TEST(Exports, ObjHasOnePolylinePerPiece) {
   std::ostringstream out;
   write_obj(doc, out);
   std::istringstream in(out.str());
-  std::size_t v = 0, l = 0, o = 0, max_index = 0;
+  std::vector<Vec3d> v;
+  std::vector<std::vector<std::size_t>> l;
+  std::size_t o = 0;
   for (std::string line; std::getline(in, line);) {
     std::istringstream s(line);
     std::string tag;
     s >> tag;
-    if (tag == "v") ++v;
+    if (tag == "v") {
+      Vec3d p;
+      ASSERT_TRUE(s >> p.x >> p.y >> p.z) << line;
+      v.push_back(p);
+    }
     if (tag == "o") ++o;
     if (tag == "l") {
-      ++l;
+      l.emplace_back();
       for (std::size_t i; s >> i;)
-        max_index = std::max(max_index, i);
+        l.back().push_back(i);
     }
   }
   EXPECT_EQ(o, 2u);
-  EXPECT_EQ(l, doc.strokes[0].projection.pieces.size() + doc.strokes[1].projection.pieces.size());
-  EXPECT_EQ(max_index, v);
+  // One polyline per piece, through the piece's points in order, as the test evaluates them.
+  std::vector<std::vector<testing::ReferencePoint>> pieces;
+  std::size_t expected_vertices = 0;
+  for (const auto& s : doc.strokes) {
+    for (auto& piece : testing::reference_curve_points(s.curve))
+      pieces.push_back(std::move(piece));
+    expected_vertices += testing::reference_point_count(s.curve);
+  }
+  EXPECT_EQ(v.size(), expected_vertices);
+  ASSERT_EQ(l.size(), pieces.size());
+  EXPECT_EQ(l.size(),
+            doc.strokes[0].projection.pieces.size() + doc.strokes[1].projection.pieces.size());
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    ASSERT_EQ(l[k].size(), pieces[k].size()) << "piece " << k;
+    for (std::size_t i = 0; i < l[k].size(); ++i) {
+      ASSERT_GE(l[k][i], 1u);
+      ASSERT_LE(l[k][i], v.size());
+      EXPECT_TRUE(testing::same_point(v[l[k][i] - 1], pieces[k][i].position))
+          << "piece " << k << " point " << i;
+    }
+  }
 }
 
 TEST(Exports, MarkupsFollowSlicersSchema) {

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <memory>
 #include <random>
+#include <vector>
 
 #include "sketch/affine_transform.h"
 #include "sketch/scene.h"
@@ -65,8 +68,29 @@ TEST(Scene, ClosestHitAcrossMeshesAndPlanes) {
   EXPECT_NEAR(up->normal.z, -1, 1e-12);
 }
 
+/// The world point at barycentrics (b1, b2) of triangle k of `mesh` under `t`, computed here:
+/// the file's vertices (origin + positions, in double) moved by `t` one by one, then combined.
+Vec3d moved_point(const TriangleMesh& mesh, const AffineTransform& t, std::int64_t k, double b1,
+                  double b2, Vec3d* normal = nullptr) {
+  const auto& tri = mesh.triangles.at(static_cast<std::size_t>(k));
+  Vec3d w[3];
+  for (int i = 0; i < 3; ++i)
+    w[i] = t.apply_point(mesh.origin + Vec3d(mesh.positions[tri[i]]));
+  if (normal) *normal = normalize(cross(w[1] - w[0], w[2] - w[0]));
+  return w[0] * (1 - b1 - b2) + w[1] * b1 + w[2] * b2;
+}
+
 TEST(Scene, MovingAMeshMovesItsHitsWithoutRebuilding) {
-  auto mesh = grid_mesh(8, 1);
+  // A grid away from the world origin, so that it is stored relative to an origin of its own:
+  // an attachment must follow the file's coordinates (origin + positions), not the floats.
+  const auto grid = grid_mesh(8, 1);
+  std::vector<Vec3d> world;
+  for (const Vec3f& p : grid->positions)
+    world.push_back(Vec3d(p) + Vec3d{40, -30, 20});
+  auto mesh = std::make_shared<TriangleMesh>();
+  mesh->triangles = grid->triangles;
+  set_world_positions(*mesh, world);
+  ASSERT_GT(length(mesh->origin), 10.0);
   Scene scene;
   const int m = scene.add_mesh(mesh);
   std::mt19937 rng(4);
@@ -74,23 +98,59 @@ TEST(Scene, MovingAMeshMovesItsHitsWithoutRebuilding) {
   const AffineTransform t = AffineTransform::translation({0.2, -0.1, 0.3}) *
                             AffineTransform::rotation({0, 1, 0}, 20) *
                             AffineTransform::scaling(1.5);
+  // Where the mesh goes afterwards: another rotation, scale and translation, and a shear (so a
+  // normal moved as a vector instead of by the inverse transpose would tilt).
+  AffineTransform shear;
+  shear.m[8] = 0.4;  // z += 0.4 x: tilts the grid's plane
+  const AffineTransform moved = AffineTransform::translation({-3, 5, 1.5}) *
+                                AffineTransform::rotation({1, 2, 0.5}, -50) * shear *
+                                AffineTransform::scaling(0.7);
+  struct Recorded {
+    SurfaceHit hit;
+    Vec3d file_point;  ///< the aimed point in the file's coordinates
+  };
+  std::vector<Recorded> recorded;
   scene.set_transform(m, t);
   for (int i = 0; i < 200; ++i) {
-    // A ray at a known local point, moved into the world.
-    const Vec3d local{u(rng), u(rng), 0};
-    const Vec3d target = t.apply_point(local);
+    // A ray at a known point of the file's grid, moved into the world.
+    const Vec3d file_point = Vec3d{u(rng), u(rng), 0} + Vec3d{40, -30, 20};
+    const Vec3d target = t.apply_point(file_point);
     const Vec3d origin = target + Vec3d{0.1, 0.2, 3};
     const RayD ray{origin, normalize(target - origin)};
     auto hit = scene.intersect(ray);
     ASSERT_TRUE(hit) << i;
     EXPECT_NEAR(length(hit->point - target), 0, 2e-5) << i;
     EXPECT_NEAR(length(ray.at(hit->t) - target), 0, 2e-5) << i;
-    auto again = scene.reattach(*hit);
-    ASSERT_TRUE(again);
-    EXPECT_EQ(again->point, hit->point);
+    // The recorded triangle and barycentrics name that point.
+    EXPECT_NEAR(length(moved_point(*mesh, t, hit->triangle, hit->b1, hit->b2) - target), 0, 2e-5)
+        << i;
+    recorded.push_back({*hit, file_point});
   }
+  // Move the mesh after the hits were recorded: each attachment follows it, to the point the
+  // test computes from the triangle's own vertices under the new transform.
+  scene.set_transform(m, moved);
+  for (std::size_t i = 0; i < recorded.size(); ++i) {
+    const SurfaceHit& hit = recorded[i].hit;
+    const auto again = scene.reattach(hit);
+    ASSERT_TRUE(again) << i;
+    Vec3d normal;
+    const Vec3d expected = moved_point(*mesh, moved, hit.triangle, hit.b1, hit.b2, &normal);
+    EXPECT_LT(length(again->point - expected), 1e-9) << i;
+    EXPECT_GT(length(again->point - hit.point), 1.0) << i;  // it did move
+    // The aimed point itself, moved: within the hit's precision of the aim.
+    EXPECT_LT(length(again->point - moved.apply_point(recorded[i].file_point)), 2e-5) << i;
+    EXPECT_NEAR(dot(again->normal, normal), 1, 1e-9) << i;  // det > 0: the same winding
+    EXPECT_EQ(again->surface, m);
+    EXPECT_EQ(again->triangle, hit.triangle);
+    EXPECT_EQ(again->b1, hit.b1);
+    EXPECT_EQ(again->b2, hit.b2);
+  }
+  // An attachment that names no triangle of the mesh is refused.
+  SurfaceHit stale = recorded.front().hit;
+  stale.triangle = static_cast<std::int64_t>(mesh->triangle_count());
+  EXPECT_FALSE(scene.reattach(stale));
   EXPECT_THROW(scene.set_transform(m, AffineTransform::scaling(0)), std::invalid_argument);
-  EXPECT_EQ(scene.transform(m), t);  // unchanged by the failed call
+  EXPECT_EQ(scene.transform(m), moved);  // unchanged by the failed call
 }
 
 TEST(Scene, ARecentredScanFarFromTheWorldOriginIsHitExactly) {

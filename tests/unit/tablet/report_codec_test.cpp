@@ -206,21 +206,66 @@ void expect_decoded(const PenReportLayout& l, const TabletReport& want, const Ta
 
 class SyntheticRecording : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(SyntheticRecording, CheckedInFileIsTheEncodedPath) {
+TEST_P(SyntheticRecording, CheckedInFileIsTheHandPackedPathAndTheEncoderAgrees) {
   const HidRecording source = load(GetParam());
-  const HidRecording made = synthetic_recording(source, GetParam());
-  std::ostringstream text;
-  write_hid_recording(text, made);
+  const HidRecording made = synthetic_recording(source, GetParam());  // packed by hand
   const std::string path = hid_data(synthetic_name(GetParam()));
   if (std::getenv("SKETCH_WRITE_SYNTHETIC_HID")) {
-    std::ofstream(path) << text.str();
+    std::ofstream out(path);
+    write_hid_recording(out, made);
     GTEST_SKIP() << "wrote " << path << "; nothing compared";
   }
-  std::ifstream in(path);
-  ASSERT_TRUE(in) << path << " missing (run with SKETCH_WRITE_SYNTHETIC_HID=1 to make it)";
-  std::stringstream file;
-  file << in.rdbuf();
-  EXPECT_EQ(file.str(), text.str()) << path << " differs from what the encoder makes";
+  // The checked-in file: the source's descriptor and ids, and the hand-packed reports.
+  const HidRecording file = load(synthetic_name(GetParam()));
+  EXPECT_EQ(file.descriptor, source.descriptor);
+  EXPECT_EQ(file.vendor_id, source.vendor_id);
+  EXPECT_EQ(file.product_id, source.product_id);
+  EXPECT_EQ(file.name, source.name);
+  ASSERT_EQ(file.events.size(), made.events.size());
+  // libsketch's encoder, through the layout its parser finds, gives the same bytes.
+  const PenFieldMap map = pen_map(source);
+  const PenReportLayout* layout = map.find(hand_layout(GetParam()).report_id);
+  ASSERT_TRUE(layout);
+  const std::vector<TabletReport> states = synthetic_path(*layout, 400);
+  ASSERT_EQ(states.size(), file.events.size());
+  for (std::size_t i = 0; i < file.events.size(); ++i) {
+    SCOPED_TRACE("report " + std::to_string(i));
+    EXPECT_EQ(file.events[i].time_us, made.events[i].time_us);
+    ASSERT_EQ(file.events[i].data, made.events[i].data) << path << " differs from the hand packing";
+    ASSERT_EQ(encode_report(map, *layout, states[i]), made.events[i].data)
+        << "the encoder differs from the hand packing";
+  }
+}
+
+// Real tablets' own reports: decoding each one and encoding the result gives back the bytes the
+// tablet sent, in every field the descriptor declares (padding and the repeated usages hold
+// whatever the firmware put there, so they are masked out; the encoder writes 0 there).
+TEST(RealRecordings, ReencodingEveryReportGivesTheTabletsBytes) {
+  for (const std::string name : {"huion_hs610_256c_006d.hid", "xppen_artist_16_pro_28bd_900a.hid",
+                                 "ugee_m708_v2_28bd_0907.hid"}) {
+    SCOPED_TRACE(name);
+    const HidRecording rec = load(name);
+    const PenFieldMap map = pen_map(rec);
+    const ReportDecoder decoder(map);
+    const HandLayout& hand = hand_layout(name);
+    const std::vector<std::uint8_t> mask = hand_mask(hand);
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < rec.events.size(); ++i) {
+      const std::vector<std::uint8_t>& real = rec.events[i].data;
+      if (real.empty() || real[0] != hand.report_id) continue;
+      const auto decoded = decoder.decode(real, 0);
+      ASSERT_TRUE(decoded) << "event " << i;
+      const std::vector<std::uint8_t> again =
+          encode_report(map, *map.find(hand.report_id), *decoded);
+      ASSERT_EQ(again.size(), real.size()) << "event " << i;
+      for (std::size_t b = 0; b < real.size(); ++b) {
+        ASSERT_EQ(again[b] & mask[b], real[b] & mask[b]) << "event " << i << " byte " << b;
+        ASSERT_EQ(again[b] & ~mask[b], 0) << "event " << i << " byte " << b;
+      }
+      ++compared;
+    }
+    EXPECT_GT(compared, 5000u);
+  }
 }
 
 TEST_P(SyntheticRecording, DecodesBackToThePath) {
