@@ -1,20 +1,23 @@
 #!/usr/bin/env bash
-# Runs sketch3d on the bundled sample scan. Until the desktop app lands, this shows what the
-# headless core finds on it: the mesh, its BVH, and a stroke of camera rays cast onto it.
+# Opens the bundled sample scan (resources/sample/, the Stanford dragon) in sketch3d, with a
+# drawing plane: what `./setup.sh run` ends with.
+#   scripts/run-sample.sh [BUILD_DIR] [sketch3d options...]
+# BUILD_DIR defaults to build/; further arguments go to sketch3d (for instance
+# `--screenshot out.png --quit`).
 set -euo pipefail
 build=${1:-build}
+shift || true
 top="$(cd "$(dirname "$0")/.." && pwd)"
-mesh="$top/resources/sample/dragon.ply"
-cli="$build/app/sketch3d-cli"
-if [ -x "$build/app/sketch3d" ]; then
-  exec "$build/app/sketch3d"
+app="$build/app/sketch3d"
+if [ ! -x "$app" ]; then
+  echo "run-sample: $app is not built; run ./setup.sh run, or build the sketch3d target" \
+    "(cmake --build $build --target sketch3d)" >&2
+  exit 1
 fi
-"$cli" info --mesh "$mesh"
-# A stroke of 1000 rays from one eye across the dragon's middle.
-rays=$(mktemp)
-trap 'rm -f "$rays"' EXIT
-awk 'BEGIN { for (i = 0; i < 1000; i++) { x = -0.1 + 0.19 * i / 999;
-  printf "0 0.125 0.6 %.6f %.6f -0.6\n", x, 0.03 * sin(i / 80.0) }}' \
-  >"$rays"
-"$cli" raycast --mesh "$mesh" --rays "$rays" | awk '{ hits += $1 } END {
-  printf "stroke of %d samples: %d hit the dragon\n", NR, hits }'
+if [ -z "${DISPLAY:-}" ] && [ -z "${WAYLAND_DISPLAY:-}" ] && [ -z "${QT_QPA_PLATFORM:-}" ]; then
+  echo "run-sample: no display (DISPLAY and WAYLAND_DISPLAY are unset); run it in a desktop" \
+    "session, or under xvfb-run -a with --screenshot OUT.png --quit" >&2
+  exit 1
+fi
+# With no document or mesh, sketch3d opens the sample scan it finds here.
+SKETCH3D_RESOURCES="$top/resources" exec "$app" "$@"

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
@@ -71,6 +73,23 @@ void write_hits_csv(const std::string& path, const ProjectedStroke& p) {
   if (!out) throw UsageError(path + ": writing failed");
 }
 
+/// --bench N: a whole number of runs from 1 to 1000000 (a fraction, 0 or a count beyond an int
+/// once ran zero times and read the median of nothing).
+int parse_runs(const std::string& text) {
+  constexpr long long kMaxRuns = 1'000'000;
+  std::size_t used = 0;
+  long long runs = 0;
+  try {
+    runs = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || runs < 1 || runs > kMaxRuns)
+    throw UsageError("--bench must be a whole number of runs from 1 to " +
+                     std::to_string(kMaxRuns) + ", not '" + text + "'");
+  return static_cast<int>(runs);
+}
+
 bool ends_with(const std::string& s, const std::string& e) {
   return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
 }
@@ -96,6 +115,8 @@ int run_project(const std::vector<std::string>& argv) {
   }
   if (auto t = args.value("tolerance-px"))
     stroke.settings.tolerance_px = parse_positive("tolerance-px", *t);
+  const auto bench = args.value("bench");
+  const int runs = bench ? parse_runs(*bench) : 0;
   stroke.samples = read_stroke(args.required("stroke"));
   const auto mesh_paths = args.values("mesh");
   const auto plane_texts = args.values("plane");
@@ -118,20 +139,24 @@ int run_project(const std::vector<std::string>& argv) {
 
   DrawnStroke drawn = draw_stroke(scene, stroke);
   drawn.label = args.value("label").value_or("");
-  if (auto reps = args.value("bench")) {
+  if (runs > 0) {
     // Projection + fitting of the whole stroke, repeated: the median on stderr.
-    const int n = static_cast<int>(parse_positive("bench", *reps));
     std::vector<double> ms;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < runs; ++i) {
       const auto start = std::chrono::steady_clock::now();
       DrawnStroke again = draw_stroke(scene, stroke);
       ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count());
-      if (again.curve.segments.size() != drawn.curve.segments.size()) return 1;
+      // The same input must give the same curve; say so rather than exit without a word.
+      if (again.curve.segments.size() != drawn.curve.segments.size())
+        throw std::runtime_error("--bench: run " + std::to_string(i + 1) + " gave " +
+                                 std::to_string(again.curve.segments.size()) +
+                                 " curve segments, the first projection " +
+                                 std::to_string(drawn.curve.segments.size()));
     }
     std::sort(ms.begin(), ms.end());
-    std::fprintf(stderr, "project: bench %d runs, %zu samples: median %.3f ms (min %.3f)\n", n,
+    std::fprintf(stderr, "project: bench %d runs, %zu samples: median %.3f ms (min %.3f)\n", runs,
                  stroke.samples.size(), ms[ms.size() / 2], ms.front());
   }
   std::fprintf(stderr,

@@ -48,10 +48,13 @@ struct VtkErrors {
   }
 };
 
-vtkSmartPointer<vtkPolyData> run_reader(vtkAlgorithm* reader, const std::string& path) {
+vtkSmartPointer<vtkPolyData> run_reader(vtkAlgorithm* reader, const std::string& path,
+                                        const CancelToken* cancel) {
   VtkErrors errors;
   errors.watch(reader);
+  abort_when_cancelled(reader, cancel);
   reader->Update();
+  throw_if_cancelled(cancel);  // an aborted read is not an error in the file
   vtkDataObject* out = reader->GetOutputDataObject(0);
   auto* data = vtkDataSet::SafeDownCast(out);
   if (!data || !errors.text.empty() || reader->GetErrorCode() != 0) {
@@ -66,18 +69,35 @@ vtkSmartPointer<vtkPolyData> run_reader(vtkAlgorithm* reader, const std::string&
   if (auto* poly = vtkPolyData::SafeDownCast(data)) return poly;
   vtkNew<vtkDataSetSurfaceFilter> surface;  // e.g. an unstructured grid in a legacy .vtk file
   surface->SetInputData(data);
+  abort_when_cancelled(surface, cancel);
   surface->Update();
+  throw_if_cancelled(cancel);
   return surface->GetOutput();
 }
 
 }  // namespace
 
+void abort_when_cancelled(vtkAlgorithm* algorithm, const CancelToken* cancel) {
+  if (!cancel) return;
+  vtkNew<vtkCallbackCommand> progress;  // the algorithm keeps it alive
+  progress->SetClientData(const_cast<CancelToken*>(cancel));
+  progress->SetCallback([](vtkObject* caller, unsigned long, void* token, void*) {
+    if (static_cast<const CancelToken*>(token)->requested())
+      static_cast<vtkAlgorithm*>(caller)->AbortExecuteOn();
+  });
+  algorithm->AddObserver(vtkCommand::ProgressEvent, progress);
+}
+
 const char* supported_mesh_extensions() {
   return ".ply .obj .stl .vtp .vtk .off";
 }
 
-LoadedMesh load_mesh(const std::string& path) {
+LoadedMesh load_mesh(const std::string& path, const CancelToken* cancel) {
+  throw_if_cancelled(cancel);
   {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec))
+      throw MeshFileError(path + ": is a directory, not a mesh file");
     std::ifstream probe(path, std::ios::binary);
     if (!probe) throw MeshFileError(path + ": cannot open file");
     if (probe.peek() == std::ifstream::traits_type::eof())
@@ -88,11 +108,11 @@ LoadedMesh load_mesh(const std::string& path) {
   // PLY, OBJ and OFF go through libsketch's readers, which keep the file's precision (double
   // coordinates survive); the others through VTK's.
   if (ext == ".off") {
-    loaded.mesh = read_off_file(path);
+    loaded.mesh = read_off_file(path, cancel);
   } else if (ext == ".ply") {
-    loaded.mesh = read_ply_file(path);
+    loaded.mesh = read_ply_file(path, cancel);
   } else if (ext == ".obj") {
-    loaded.mesh = read_obj_file(path);
+    loaded.mesh = read_obj_file(path, cancel);
   } else {
     vtkSmartPointer<vtkAlgorithm> reader;
     if (ext == ".stl") {
@@ -112,11 +132,12 @@ LoadedMesh load_mesh(const std::string& path) {
                           "' (supported: " + supported_mesh_extensions() + ")");
     }
     try {
-      loaded.mesh = to_triangle_mesh(run_reader(reader, path));
+      loaded.mesh = to_triangle_mesh(run_reader(reader, path, cancel));
     } catch (const std::range_error& e) {
       throw MeshFileError(path + ": " + e.what());
     }
   }
+  throw_if_cancelled(cancel);
   if (loaded.mesh.triangles.empty()) throw MeshFileError(path + ": the file holds no triangles");
   try {
     loaded.report = validate_mesh(loaded.mesh);

@@ -4,8 +4,11 @@
 
 #include <string>
 
+#include "sketch/cancel.h"
 #include "sketch/mesh.h"
 #include "sketch/off_file.h"
+
+class vtkAlgorithm;
 
 namespace sketch::app {
 
@@ -14,9 +17,17 @@ struct LoadedMesh {
   MeshReport report;  ///< what validation found; report.warning() is empty when all is well
 };
 
-/// Throws sketch::MeshFileError naming the file and what is wrong: unreadable, unknown
-/// extension, malformed, no triangles, or indices out of range.
-LoadedMesh load_mesh(const std::string& path);
+/// Throws sketch::MeshFileError naming the file and what is wrong: unreadable, a directory,
+/// unknown extension, malformed, no triangles, or indices out of range. With `cancel`, throws
+/// sketch::Cancelled once it asks to stop: libsketch's readers poll it as they read, VTK's
+/// readers through abort_when_cancelled (they stop where they check AbortExecute, else at
+/// their end).
+LoadedMesh load_mesh(const std::string& path, const CancelToken* cancel = nullptr);
+
+/// Sets `algorithm`'s AbortExecute on its next progress event once `cancel` asks to stop (a
+/// progress observer; nothing when cancel is null). The caller still checks `cancel` after
+/// Update(): an aborted algorithm's output is incomplete.
+void abort_when_cancelled(vtkAlgorithm* algorithm, const CancelToken* cancel);
 
 /// File name extensions load_mesh understands, lower case with the dot (".ply", ...).
 const char* supported_mesh_extensions();

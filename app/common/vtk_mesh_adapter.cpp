@@ -2,6 +2,8 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
@@ -49,21 +51,38 @@ TriangleMesh to_triangle_mesh(vtkPolyData* poly) {
   return mesh;
 }
 
-vtkSmartPointer<vtkPolyData> to_poly_data(const TriangleMesh& mesh) {
+vtkSmartPointer<vtkPolyData> to_poly_data(const TriangleMesh& mesh, const CancelToken* cancel) {
+  CancelPoll poll(cancel);
+  vtkNew<vtkFloatArray> xyz;
+  xyz->SetNumberOfComponents(3);
+  xyz->SetNumberOfTuples(static_cast<vtkIdType>(mesh.positions.size()));
+  float* out = xyz->GetPointer(0);
+  for (const Vec3f& p : mesh.positions) {
+    poll.tick();
+    *out++ = p.x;
+    *out++ = p.y;
+    *out++ = p.z;
+  }
   vtkNew<vtkPoints> points;
-  points->SetDataTypeToFloat();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(mesh.positions.size()));
-  for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    const Vec3f& p = mesh.positions[i];
-    points->SetPoint(static_cast<vtkIdType>(i), p.x, p.y, p.z);
+  points->SetData(xyz);
+  // The cells as offsets and connectivity, written in place (InsertNextCell per triangle is
+  // several times slower on a scan of millions of triangles).
+  const auto n = static_cast<vtkIdType>(mesh.triangles.size());
+  vtkNew<vtkIdTypeArray> offsets, connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(3 * n);
+  vtkIdType* ids = connectivity->GetPointer(0);
+  for (vtkIdType k = 0; k < n; ++k) {
+    poll.tick();
+    const auto& t = mesh.triangles[static_cast<std::size_t>(k)];
+    offsets->SetValue(k, 3 * k);
+    ids[3 * k] = t[0];
+    ids[3 * k + 1] = t[1];
+    ids[3 * k + 2] = t[2];
   }
+  offsets->SetValue(n, 3 * n);
   vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(static_cast<vtkIdType>(mesh.triangles.size()),
-                       static_cast<vtkIdType>(3 * mesh.triangles.size()));
-  for (const auto& t : mesh.triangles) {
-    const vtkIdType ids[3] = {t[0], t[1], t[2]};
-    polys->InsertNextCell(3, ids);
-  }
+  polys->SetData(offsets, connectivity);
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(points);
   poly->SetPolys(polys);

@@ -3,6 +3,7 @@
 
 #include <vtkSmartPointer.h>
 
+#include "sketch/cancel.h"
 #include "sketch/mesh.h"
 
 class vtkPolyData;
@@ -16,7 +17,9 @@ namespace sketch::app {
 TriangleMesh to_triangle_mesh(vtkPolyData* poly);
 
 /// The mesh as vtkPolyData with one triangle cell per mesh triangle, in order, in the mesh's
-/// own frame (float positions, without its origin): place the actor at mesh.origin.
-vtkSmartPointer<vtkPolyData> to_poly_data(const TriangleMesh& mesh);
+/// own frame (float positions, without its origin): place the actor at mesh.origin. `cancel`
+/// (optional) is polled every 65536 points and triangles (throws sketch::Cancelled).
+vtkSmartPointer<vtkPolyData> to_poly_data(const TriangleMesh& mesh,
+                                          const CancelToken* cancel = nullptr);
 
 }  // namespace sketch::app

@@ -79,6 +79,23 @@ void DocumentFiles::error(const QString& title, const QString& text) {
   QMessageBox::warning(window_, title, text);
 }
 
+void DocumentFiles::warn_about(const std::vector<LoadedScan>& scans) {
+  for (const LoadedScan& scan : scans) {
+    if (scan.warning.empty()) continue;
+    const QString text = QString::fromStdString(scan.path + ": " + scan.warning);
+    emit message(text);
+    if (scripted_ || no_dialogs()) {
+      std::fprintf(stderr, "sketch3d: warning: %s\n", qPrintable(text));
+      continue;
+    }
+    auto* box = new QMessageBox(QMessageBox::Warning, tr("Mesh loaded with a warning"), text,
+                                QMessageBox::Ok, window_);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setModal(false);
+    box->show();
+  }
+}
+
 QString DocumentFiles::take_document_path(const QString& path) {
   if (path.isEmpty()) {
     lock_.reset();
@@ -106,7 +123,11 @@ QString DocumentFiles::take_document_path(const QString& path) {
 void DocumentFiles::new_document(const QStringList& meshes, const QString& path, bool with_plane) {
   jobs_.load(meshes, [this, meshes, path, with_plane](ScanJobResult r) {
     if (r.cancelled) return;
-    if (!r.error.isEmpty()) error(tr("Cannot open mesh"), r.error);
+    warn_about(r.scans);
+    if (!r.error.isEmpty()) {
+      error(tr("Cannot open mesh"), r.error);
+      emit load_failed(r.error);
+    }
     Document doc;
     for (int i = 0; i < static_cast<int>(r.scans.size()); ++i)
       doc.meshes.push_back(document_mesh(meshes[i]));
@@ -143,6 +164,7 @@ void DocumentFiles::open_document(const QString& path, const QStringList& extra_
     doc = load_document(path.toStdString());
   } catch (const std::exception& e) {
     error(tr("Cannot open document"), QString::fromStdString(e.what()));
+    if (!restoring) emit load_failed(QString::fromStdString(e.what()));
     give_up_restore();
     return;
   }
@@ -161,8 +183,10 @@ void DocumentFiles::open_document(const QString& path, const QStringList& extra_
     if (r.cancelled) return give_up_restore();  // the open document stays as it was
     if (!r.error.isEmpty()) {
       error(tr("Cannot open document"), tr("%1: %2").arg(path, r.error));
+      if (!restoring) emit load_failed(tr("%1: %2").arg(path, r.error));
       return give_up_restore();
     }
+    warn_about(r.scans);
     if (restoring && restoring_) {
       slot_->remove();  // this window adopts the orphan's slot, autosave and all
       slot_ = std::move(restoring_);
@@ -239,10 +263,10 @@ void DocumentFiles::add_mesh(const QString& path) {
     if (r.cancelled) return;
     if (!r.error.isEmpty() || r.scans.empty()) {
       error(tr("Cannot open mesh"), r.error);
+      emit load_failed(r.error);
       return;
     }
-    if (!r.scans[0].warning.empty())
-      emit message(QString::fromStdString(r.scans[0].path + ": " + r.scans[0].warning));
+    warn_about(r.scans);
     session_.undo_stack()->push(
         new AddMeshCommand(session_, std::move(r.scans[0]), document_mesh(path)));
   });

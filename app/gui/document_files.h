@@ -13,6 +13,7 @@
 #include <QTimer>
 
 #include <memory>
+#include <vector>
 
 class QMenu;
 class QWidget;
@@ -25,6 +26,7 @@ namespace sketch::gui {
 
 class Session;
 class ScanJobs;
+struct LoadedScan;
 class RecoverySlot;
 class DocumentLock;
 
@@ -77,6 +79,9 @@ class DocumentFiles : public QObject {
  signals:
   void opened();  ///< a document (and its meshes) replaced the previous one
   void message(const QString& text);
+  /// A document or mesh could not be loaded (`text` names the file and what is wrong; it was
+  /// also shown as an error). A new document still opens, with the meshes that did load.
+  void load_failed(const QString& text);
   /// A restore that offer_recovery() started failed (the orphan is kept): open something else.
   void recovery_failed();
 
@@ -84,6 +89,9 @@ class DocumentFiles : public QObject {
   void remember(const QString& path);
   void autosave();
   void error(const QString& title, const QString& text);
+  /// The validation warnings of loaded scans (NaN vertices, ...): in the status bar and in a
+  /// notice that does not block, or on stderr in scripted runs and without dialogs.
+  void warn_about(const std::vector<LoadedScan>& scans);
   void open_document(const QString& path, const QStringList& extra_meshes, const QString& save_path,
                      bool restoring);
   void restore(std::unique_ptr<RecoverySlot> orphan);

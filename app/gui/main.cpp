@@ -12,7 +12,9 @@
 //   --recover             restore the newest autosave a crashed session left (of the document
 //                         given, else of any) without asking
 // Runs with --quit, --screenshot, --save, --replay or --replay-hid are scripted: they never
-// wait on a dialog (recovery files are only reported on stderr, errors go there too).
+// wait on a dialog (recovery files are only reported on stderr, errors and mesh warnings go
+// there too). When the document or a mesh cannot be loaded, a scripted run does none of the
+// above and, with --quit, exits with status 1.
 // SKETCH3D_AUTOSAVE_MS sets the autosave interval (else the setting autosave/interval_ms).
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
@@ -23,6 +25,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <memory>
 
 #include "document_files.h"
 #include "main_window.h"
@@ -89,6 +92,18 @@ int main(int argc, char** argv) {
       window.files().new_document(sample.isEmpty() ? QStringList{} : QStringList{sample}, {}, true);
     }
   };
+  // A scripted run whose document or mesh cannot be loaded stops there (the error is on stderr
+  // already, from DocumentFiles). Connected before anything is opened: a document that cannot
+  // be read fails at once, before the opened() that would never come.
+  auto failed = std::make_shared<bool>(false);
+  if (scripted)
+    QObject::connect(&window.files(), &sketch::gui::DocumentFiles::load_failed, &window,
+                     [failed, quit_after = parser.isSet(quit)] {
+                       if (*failed) return;
+                       *failed = true;
+                       std::fprintf(stderr, "sketch3d: the load failed; nothing else is done\n");
+                       if (quit_after) QTimer::singleShot(0, [] { QApplication::exit(1); });
+                     });
   // Recovery first: a restored autosave takes the place of what was asked for.
   using Mode = sketch::gui::DocumentFiles::RecoveryMode;
   const Mode mode = parser.isSet(recover)                 ? Mode::restore
@@ -117,7 +132,8 @@ int main(int argc, char** argv) {
     };
     QObject::connect(
         &window.files(), &sketch::gui::DocumentFiles::opened, &window,
-        [&window, stroke, hid, speed, finish] {
+        [&window, stroke, hid, speed, finish, failed] {
+          if (*failed) return;
           int status = 0;
           if (!stroke.isEmpty() && !sketch::gui::replay_stroke_file(window, stroke)) status = 1;
           if (hid.isEmpty()) return finish(status);

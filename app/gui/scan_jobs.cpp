@@ -22,14 +22,18 @@ ScanJobs::ScanJobs(QStatusBar* status_bar)
   cancel_button_->setVisible(false);
   status_bar->addPermanentWidget(bar_);
   status_bar->addPermanentWidget(cancel_button_);
-  connect(cancel_button_, &QPushButton::clicked, this, [this] {
-    if (cancel_) *cancel_ = true;
-    status_bar_->showMessage(tr("Cancelling…"));
-  });
+  connect(cancel_button_, &QPushButton::clicked, this, &ScanJobs::cancel);
 }
 
 ScanJobs::~ScanJobs() {
+  cancel();  // quitting: a load still running is of no use any more
   wait();
+}
+
+void ScanJobs::cancel() {
+  if (!cancel_ || !watcher_) return;
+  cancel_->cancel();
+  status_bar_->showMessage(tr("Cancelling…"));
 }
 
 void ScanJobs::load(const QStringList& paths, std::function<void(ScanJobResult)> done) {
@@ -45,7 +49,7 @@ void ScanJobs::start_next() {
   }
   Pending job = std::move(queue_.front());
   queue_.erase(queue_.begin());
-  cancel_ = std::make_shared<std::atomic<bool>>(false);
+  cancel_ = std::make_shared<CancelToken>();
   auto cancel = cancel_;
   bar_->setVisible(true);
   cancel_button_->setVisible(true);
@@ -56,28 +60,48 @@ void ScanJobs::start_next() {
         ScanJobResult result = watcher_->result();
         watcher_->deleteLater();
         watcher_ = nullptr;
-        status_bar_->clearMessage();
+        // The load is over: no busy bar or Cancel behind what `done` shows (an error dialog).
+        bar_->setVisible(false);
+        cancel_button_->setVisible(false);
+        if (result.cancelled)
+          status_bar_->showMessage(tr("Loading cancelled"), 4000);
+        else
+          status_bar_->clearMessage();
         for (const LoadedScan& scan : result.scans)
           std::fprintf(stderr, "sketch3d: %s: %zu triangles, read in %.0f ms, BVH in %.0f ms\n",
                        scan.path.c_str(), scan.mesh->triangle_count(), scan.load_ms, scan.build_ms);
         done(std::move(result));
-        start_next();
+        if (!watcher_) start_next();  // unless `done` started a job of its own
       });
-  watcher_->setFuture(QtConcurrent::run([paths = job.paths, cancel] {
+  // Stage messages are posted to the status bar (the UI thread) while the job runs.
+  QStatusBar* bar = status_bar_;
+  watcher_->setFuture(QtConcurrent::run([paths = job.paths, cancel, bar] {
     ScanJobResult r;
     for (const QString& p : paths) {
+      const QString name = QFileInfo(p).fileName();
+      auto stage = [&](LoadStage s) {
+        const QString text = s == LoadStage::reading    ? tr("Reading %1…").arg(name)
+                             : s == LoadStage::indexing ? tr("Indexing %1…").arg(name)
+                                                        : tr("Preparing %1 for display…").arg(name);
+        QMetaObject::invokeMethod(
+            bar,
+            [bar, text, cancel] {
+              if (!cancel->requested()) bar->showMessage(text);
+            },
+            Qt::QueuedConnection);
+      };
       try {
-        r.scans.push_back(load_scan(p.toStdString(), cancel.get()));
-        if (*cancel) throw std::runtime_error("cancelled");
+        r.scans.push_back(load_scan(p.toStdString(), cancel.get(), stage));
+      } catch (const Cancelled&) {
+        r.cancelled = true;
+        break;
       } catch (const std::exception& e) {
-        if (*cancel) {
-          r.cancelled = true;
-        } else {
-          r.error = QString::fromStdString(e.what());
-        }
+        r.error = QString::fromStdString(e.what());
         break;
       }
     }
+    // Cancel pressed as the last scan was finishing: the user still asked for nothing.
+    if (cancel->requested()) r.cancelled = true;
     return r;
   }));
 }

@@ -6,7 +6,6 @@
 #include <QObject>
 #include <QStringList>
 
-#include <atomic>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -32,11 +31,14 @@ class ScanJobs : public QObject {
   ~ScanJobs() override;
 
   /// Loads `paths` in order on a worker thread, then calls `done` on the UI thread. A job
-  /// started while another runs waits for it.
+  /// started while another runs waits for it. The status bar says which file is being read,
+  /// indexed or prepared for display; the busy bar and Cancel are gone before `done` runs.
   void load(const QStringList& paths, std::function<void(ScanJobResult)> done);
   bool busy() const { return watcher_ != nullptr; }
   /// Blocks until the running job (if any) has delivered its result (tests, quitting).
   void wait();
+  /// What Cancel does: the running job stops within milliseconds (its result says cancelled).
+  void cancel();
 
  private:
   void start_next();
@@ -46,7 +48,7 @@ class ScanJobs : public QObject {
   };
   std::vector<Pending> queue_;
   QFutureWatcher<ScanJobResult>* watcher_ = nullptr;
-  std::shared_ptr<std::atomic<bool>> cancel_;
+  std::shared_ptr<CancelToken> cancel_;
   QProgressBar* bar_;
   QPushButton* cancel_button_;
   QStatusBar* status_bar_;

@@ -3,10 +3,11 @@
 
 #include <vtkSmartPointer.h>
 
-#include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 
+#include "sketch/cancel.h"
 #include "sketch/mesh.h"
 #include "sketch/mesh_bvh.h"
 
@@ -25,8 +26,14 @@ struct LoadedScan {
   double build_ms = 0;
 };
 
+/// What load_scan is doing, in order.
+enum class LoadStage { reading, indexing, preparing_view };
+
 /// Blocking; call from a worker thread. Throws sketch::MeshFileError with a message naming the
-/// file. `cancelled` is polled between stages; a cancelled load throws std::runtime_error.
-LoadedScan load_scan(const std::string& path, const std::atomic<bool>* cancelled = nullptr);
+/// file. `cancel` is polled all along (by the reader, the BVH build and VTK's normals filter);
+/// a cancelled load throws sketch::Cancelled within milliseconds of the request. `stage`, when
+/// given, is called (on this thread) as each stage starts.
+LoadedScan load_scan(const std::string& path, const CancelToken* cancel = nullptr,
+                     const std::function<void(LoadStage)>& stage = {});
 
 }  // namespace sketch::gui

@@ -28,6 +28,9 @@ constexpr std::size_t kMedianFallbackDepth = 32;
 constexpr std::uint32_t kParallelSubtree = 4096;
 constexpr std::uint32_t kParallelScan = 65536;
 constexpr int kScanChunks = 16;
+// Nodes at least this big poll the cancel token before they are split: the work between two
+// polls is then a subtree below it or one node's binning, a few milliseconds at most.
+constexpr std::uint32_t kCancelPollNode = 4096;
 
 bool usable_box(const BBox& b) {
   return !b.empty() && is_finite(b.lower) && is_finite(b.upper);
@@ -77,8 +80,8 @@ class Builder {
   using Nodes = decltype(Bvh::nodes);
 
   template <typename Decide>
-  Builder(PrimRefs& refs, bool parallel, Decide&& decide)
-      : refs_(refs), parallel_(parallel), decide_(decide) {}
+  Builder(PrimRefs& refs, bool parallel, const CancelToken* cancel, Decide&& decide)
+      : refs_(refs), parallel_(parallel), cancel_(cancel), decide_(decide) {}
 
   /// Builds the subtree over refs_[begin, end) whose root is out[root]; its other nodes are
   /// appended to `out` depth first (left subtree, then right), as a serial stack build would.
@@ -91,6 +94,9 @@ class Builder {
   /// build() given the bounds of refs_[begin, end).
   void build(Nodes& out, std::uint32_t root, std::uint32_t begin, std::uint32_t end,
              std::size_t depth, const Bounds& b) {
+    // From a parallel task, the exception cancels the other tasks of the build and reaches the
+    // caller of build_tree through oneTBB; everything built so far is in vectors, freed then.
+    if (end - begin >= kCancelPollNode) throw_if_cancelled(cancel_);
     out[root].box = b.box;
     Split split =
         decide_(refs_.data(), begin, end, b, depth, parallel_ && end - begin >= kParallelScan);
@@ -153,19 +159,20 @@ class Builder {
 
   PrimRefs& refs_;
   bool parallel_;
+  const CancelToken* cancel_;
   // (refs, begin, end, bounds, depth, parallel) -> the split.
   std::function<Split(PrimRef*, std::uint32_t, std::uint32_t, const Bounds&, std::size_t, bool)>
       decide_;
 };
 
 template <typename Decide>
-Bvh build_tree(PrimRefs refs, int threads, Decide&& decide) {
+Bvh build_tree(PrimRefs refs, int threads, const CancelToken* cancel, Decide&& decide) {
   Bvh bvh;
   if (refs.empty()) return bvh;
   auto run = [&](bool parallel) {
     bvh.nodes.reserve(parallel ? 1 : refs.size());
     bvh.nodes.emplace_back();
-    Builder builder(refs, parallel, decide);
+    Builder builder(refs, parallel, cancel, decide);
     builder.build(bvh.nodes, 0, 0, static_cast<std::uint32_t>(refs.size()), 1);
   };
   if (threads == 1) {
@@ -259,9 +266,9 @@ Split sah_split(const SahConfig& config, int bins, std::uint32_t max_leaf, PrimR
 
 }  // namespace
 
-Bvh build_median_refs(PrimRefs refs, const MedianConfig& config) {
+Bvh build_median_refs(PrimRefs refs, const MedianConfig& config, const CancelToken* cancel) {
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
-  return build_tree(std::move(refs), 1,
+  return build_tree(std::move(refs), 1, cancel,
                     [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
                         std::size_t, bool) -> Split {
                       if (end - begin <= max_leaf) return {end};
@@ -269,10 +276,10 @@ Bvh build_median_refs(PrimRefs refs, const MedianConfig& config) {
                     });
 }
 
-Bvh build_sah_refs(PrimRefs refs, const SahConfig& config) {
+Bvh build_sah_refs(PrimRefs refs, const SahConfig& config, const CancelToken* cancel) {
   const int bins = std::clamp(config.bins, 2, kMaxBins);
   const auto max_leaf = static_cast<std::uint32_t>(std::max(1, config.max_leaf_size));
-  return build_tree(std::move(refs), config.threads,
+  return build_tree(std::move(refs), config.threads, cancel,
                     [=](PrimRef* refs, std::uint32_t begin, std::uint32_t end, const Bounds& b,
                         std::size_t depth, bool parallel) {
                       return sah_split(config, bins, max_leaf, refs, begin, end, b, depth,
@@ -283,13 +290,13 @@ Bvh build_sah_refs(PrimRefs refs, const SahConfig& config) {
 }  // namespace detail
 
 Bvh build_median(std::span<const BBox> boxes, std::span<const Vec3f> centers,
-                 const MedianConfig& config) {
-  return detail::build_median_refs(detail::make_refs(boxes, centers), config);
+                 const MedianConfig& config, const CancelToken* cancel) {
+  return detail::build_median_refs(detail::make_refs(boxes, centers), config, cancel);
 }
 
-Bvh build_sah(std::span<const BBox> boxes, std::span<const Vec3f> centers,
-              const SahConfig& config) {
-  return detail::build_sah_refs(detail::make_refs(boxes, centers), config);
+Bvh build_sah(std::span<const BBox> boxes, std::span<const Vec3f> centers, const SahConfig& config,
+              const CancelToken* cancel) {
+  return detail::build_sah_refs(detail::make_refs(boxes, centers), config, cancel);
 }
 
 }  // namespace sketch

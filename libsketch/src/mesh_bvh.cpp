@@ -52,23 +52,29 @@ Bvh build_for(const TriangleMesh& mesh, const MeshBvh::Options& options) {
     }
   };
   const int threads = options.build_threads;
+  const CancelToken* cancel = options.cancel;
   with_threads(threads, [&] {
     if (threads == 1 || n < 65536) {
-      prepare(0, n);
+      for (std::size_t begin = 0; begin < n; begin += 65536) {
+        throw_if_cancelled(cancel);
+        prepare(begin, std::min(n, begin + 65536));
+      }
       return;
     }
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, n, 8192),
-        [&](const tbb::blocked_range<std::size_t>& r) { prepare(r.begin(), r.end()); });
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 8192),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                        throw_if_cancelled(cancel);
+                        prepare(r.begin(), r.end());
+                      });
   });
   refs.erase(std::remove_if(refs.begin(), refs.end(),
                             [](const detail::PrimRef& r) { return r.index == kSkip; }),
              refs.end());
   if (options.builder == BvhBuilder::median)
-    return detail::build_median_refs(std::move(refs), options.median);
+    return detail::build_median_refs(std::move(refs), options.median, cancel);
   SahConfig sah = options.sah;
   sah.threads = threads;
-  return detail::build_sah_refs(std::move(refs), sah);
+  return detail::build_sah_refs(std::move(refs), sah, cancel);
 }
 
 /// The closest hit so far, ordered by (t, triangle id).
@@ -170,9 +176,14 @@ std::vector<float, HugePageAllocator<float>> leaf_data(const TriangleMesh& mesh,
 
 MeshBvh::MeshBvh(const TriangleMesh& mesh, const Options& options)
     : mesh_(&mesh), options_(options) {
+  options_.cancel = nullptr;  // the token is for this build: bvh() may rebuild much later
+  throw_if_cancelled(options.cancel);
   Bvh binary = build_for(mesh, options);
+  throw_if_cancelled(options.cancel);
   wide_ = build_wide(binary);
+  throw_if_cancelled(options.cancel);
   leaves_ = leaf_data(mesh, wide_, binary.primitive_indices, options.build_threads);
+  throw_if_cancelled(options.cancel);
   slots_ = binary.primitive_indices.size();
   leaf_starts_.assign(slots_ / 64 + 1, 0);
   for (const WideNode& node : wide_.nodes)

@@ -161,7 +161,9 @@ struct ForwardReference {
 
 }  // namespace
 
-TriangleMesh read_obj(std::istream& in, const std::string& name) {
+TriangleMesh read_obj(std::istream& in, const std::string& name, const CancelToken* cancel) {
+  throw_if_cancelled(cancel);
+  CancelPoll poll(cancel);
   ObjStatements statements(in, name);
   std::vector<Vec3d> world;
   TriangleMesh mesh;
@@ -173,6 +175,7 @@ TriangleMesh read_obj(std::istream& in, const std::string& name) {
 
   std::string_view statement, keyword, token;
   while (statements.next(statement)) {
+    poll.tick();
     Tokens tokens(statement);
     if (!tokens.next(keyword)) continue;  // blank line or comment
 
@@ -250,10 +253,10 @@ TriangleMesh read_obj(std::istream& in, const std::string& name) {
   return mesh;
 }
 
-TriangleMesh read_obj_file(const std::string& path) {
+TriangleMesh read_obj_file(const std::string& path, const CancelToken* cancel) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MeshFileError(path + ": cannot open file");
-  return read_obj(in, path);
+  return read_obj(in, path, cancel);
 }
 
 }  // namespace sketch

@@ -61,7 +61,9 @@ bool parse(std::string_view s, T& value) {
 
 }  // namespace
 
-TriangleMesh read_off(std::istream& in, const std::string& name) {
+TriangleMesh read_off(std::istream& in, const std::string& name, const CancelToken* cancel) {
+  throw_if_cancelled(cancel);
+  CancelPoll poll(cancel);
   OffLines lines(in, name);
   std::vector<std::string_view> tok;
   if (!lines.next(tok)) lines.fail("empty file, expected an OFF header");
@@ -89,6 +91,7 @@ TriangleMesh read_off(std::istream& in, const std::string& name) {
   std::vector<Vec3d> world;
   world.reserve(std::min<std::size_t>(nv, 1 << 20));  // a hostile count costs no more
   for (std::size_t i = 0; i < nv; ++i) {
+    poll.tick();
     if (!lines.next(tok))
       lines.fail("file ends after " + std::to_string(i) + " of " + std::to_string(nv) +
                  " vertices");
@@ -96,7 +99,7 @@ TriangleMesh read_off(std::istream& in, const std::string& name) {
     lines.require(tok.size() >= 3 && parse(tok[0], p.x) && parse(tok[1], p.y) && parse(tok[2], p.z),
                   "vertex " + std::to_string(i) + ": expected three numbers");
     for (std::size_t a = 0; a < 3; ++a)
-      lines.require(!(std::abs(p[a]) > kMaxCoordinate),
+      lines.require(!std::isfinite(p[a]) || std::abs(p[a]) <= kMaxCoordinate,
                     "vertex " + std::to_string(i) + ": coordinate '" + std::string(tok[a]) +
                         "' is too large (at most 1e38 in magnitude)");
     world.push_back(p);
@@ -104,6 +107,7 @@ TriangleMesh read_off(std::istream& in, const std::string& name) {
   set_world_positions(mesh, world);
   std::vector<std::uint32_t> poly;
   for (std::size_t f = 0; f < nf; ++f) {
+    poll.tick();
     if (!lines.next(tok))
       lines.fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
     std::size_t n = 0;
@@ -121,10 +125,10 @@ TriangleMesh read_off(std::istream& in, const std::string& name) {
   return mesh;
 }
 
-TriangleMesh read_off_file(const std::string& path) {
+TriangleMesh read_off_file(const std::string& path, const CancelToken* cancel) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MeshFileError(path + ": cannot open file");
-  return read_off(in, path);
+  return read_off(in, path, cancel);
 }
 
 }  // namespace sketch

@@ -62,8 +62,10 @@ Vec3d origin_for_bounds(const Vec3d& lower, const Vec3d& upper, const std::strin
 template <bool Swap>
 class BinaryBody {
  public:
-  BinaryBody(std::string_view bytes, const Header& h, const std::string& name)
-      : begin_(bytes.data()),
+  BinaryBody(std::string_view bytes, const Header& h, const std::string& name,
+             const CancelToken* cancel)
+      : poll_(cancel),
+        begin_(bytes.data()),
         p_(bytes.data() + h.body_offset),
         end_(bytes.data() + bytes.size()),
         h_(h),
@@ -155,6 +157,7 @@ class BinaryBody {
       world.resize(e.count);
       double xyz[3] = {0, 0, 0};
       for (std::uint64_t i = 0; i < e.count; ++i) {
+        poll_.tick();
         read_item(e, i, xyz);
         world[i] = {xyz[0], xyz[1], xyz[2]};
       }
@@ -208,6 +211,7 @@ class BinaryBody {
     Vec3d lower{kInf, kInf, kInf}, upper{-kInf, -kInf, -kInf};
     const char* q = p_;
     for (std::uint64_t i = 0; i < e.count; ++i, q += stride) {
+      poll_.tick();
       const Vec3d v = vertex(q);
       if (beyond_max_coordinate(v.x) || beyond_max_coordinate(v.y) || beyond_max_coordinate(v.z))
         for (int a = 0; a < 3; ++a)
@@ -220,8 +224,10 @@ class BinaryBody {
     mesh.origin = origin_for_bounds(lower, upper, name_);
     mesh.positions.resize(e.count);
     q = p_;
-    for (std::uint64_t i = 0; i < e.count; ++i, q += stride)
+    for (std::uint64_t i = 0; i < e.count; ++i, q += stride) {
+      poll_.tick();
       mesh.positions[i] = Vec3f(vertex(q) - mesh.origin);
+    }
   }
 
   void read_faces(const Element& e, TriangleMesh& mesh) {
@@ -246,6 +252,7 @@ class BinaryBody {
     }
     double xyz[3];
     for (std::uint64_t f = 0; f < e.count; ++f) {
+      poll_.tick();
       read_item(e, f, xyz);
       mesh.add_polygon(indices_.data(), indices_.size());
     }
@@ -260,6 +267,7 @@ class BinaryBody {
         is_signed ? std::min<std::uint64_t>(vertex_count_, std::uint64_t{1} << 31) : vertex_count_;
     double xyz[3];
     for (std::uint64_t f = 0; f < e.count; ++f) {
+      poll_.tick();
       if (left() > before) {
         const char* q = p_ + before;
         const std::size_t n = static_cast<unsigned char>(*q++);
@@ -303,10 +311,13 @@ class BinaryBody {
       return;
     }
     double xyz[3];
-    for (std::uint64_t i = 0; i < e.count; ++i)
+    for (std::uint64_t i = 0; i < e.count; ++i) {
+      poll_.tick();
       read_item(e, i, xyz);
+    }
   }
 
+  CancelPoll poll_;
   const char* const begin_;
   const char* p_;
   const char* const end_;
@@ -321,8 +332,10 @@ class BinaryBody {
 
 class AsciiBody {
  public:
-  AsciiBody(std::string_view bytes, const Header& h, const std::string& name)
-      : p_(bytes.data() + h.body_offset),
+  AsciiBody(std::string_view bytes, const Header& h, const std::string& name,
+            const CancelToken* cancel)
+      : poll_(cancel),
+        p_(bytes.data() + h.body_offset),
         end_(bytes.data() + bytes.size()),
         line_end_(p_),
         line_(h.body_line),
@@ -339,18 +352,22 @@ class AsciiBody {
       if (&e == h_.vertex) {
         world.resize(e.count);
         for (std::uint64_t i = 0; i < e.count; ++i) {
+          poll_.tick();
           read_item(e, i, xyz);
           world[i] = {xyz[0], xyz[1], xyz[2]};
         }
       } else if (&e == h_.face) {
         mesh.triangles.reserve(triangle_reservation(h_, file_size_));
         for (std::uint64_t f = 0; f < e.count; ++f) {
+          poll_.tick();
           read_item(e, f, xyz);
           mesh.add_polygon(indices_.data(), indices_.size());
         }
       } else {
-        for (std::uint64_t i = 0; i < e.count; ++i)
+        for (std::uint64_t i = 0; i < e.count; ++i) {
+          poll_.tick();
           read_item(e, i, xyz);
+        }
       }
     }
     store_world_positions(mesh, world, name_);
@@ -464,6 +481,7 @@ class AsciiBody {
          "')");
   }
 
+  CancelPoll poll_;
   const char* p_;
   const char* const end_;
   const char* line_end_;  ///< the end of the current line ('\n' or the end of the file)
@@ -477,37 +495,42 @@ class AsciiBody {
 
 }  // namespace
 
-TriangleMesh read_ply_buffer(std::string_view bytes, const std::string& name) {
+TriangleMesh read_ply_buffer(std::string_view bytes, const std::string& name,
+                             const CancelToken* cancel) {
+  throw_if_cancelled(cancel);
   const Header h = parse_header(bytes, name);
   TriangleMesh mesh;
   constexpr bool kLittle = std::endian::native == std::endian::little;
   static_assert(kLittle || std::endian::native == std::endian::big, "mixed-endian machine");
   switch (h.format) {
     case Format::kAscii:
-      AsciiBody(bytes, h, name).read(mesh);
+      AsciiBody(bytes, h, name, cancel).read(mesh);
       break;
     case Format::kBinaryLittleEndian:
-      BinaryBody<!kLittle>(bytes, h, name).read(mesh);
+      BinaryBody<!kLittle>(bytes, h, name, cancel).read(mesh);
       break;
     case Format::kBinaryBigEndian:
-      BinaryBody<kLittle>(bytes, h, name).read(mesh);
+      BinaryBody<kLittle>(bytes, h, name, cancel).read(mesh);
       break;
   }
   return mesh;
 }
 
-TriangleMesh read_ply(std::istream& in, const std::string& name) {
+TriangleMesh read_ply(std::istream& in, const std::string& name, const CancelToken* cancel) {
   std::string bytes;
   char chunk[1 << 16];
-  while (in.read(chunk, sizeof chunk) || in.gcount() > 0)
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) {
+    throw_if_cancelled(cancel);
     bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
+  }
   if (in.bad()) throw MeshFileError(name + ": read error");
-  return read_ply_buffer(bytes, name);
+  return read_ply_buffer(bytes, name, cancel);
 }
 
-TriangleMesh read_ply_file(const std::string& path) {
+TriangleMesh read_ply_file(const std::string& path, const CancelToken* cancel) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw MeshFileError(path + ": is a directory");
+  if (std::filesystem::is_directory(path, ec))
+    throw MeshFileError(path + ": is a directory, not a mesh file");
 #if SKETCH_PLY_MMAP
   // A regular file is mapped (read-only, prefaulted): no copy, and its pages come from the
   // page cache as they are. (A file truncated by someone else while we read it would fault.)
@@ -530,14 +553,14 @@ TriangleMesh read_ply_file(const std::string& path) {
         std::size_t n;
         ~Unmap() { ::munmap(p, n); }
       } unmap{map, size};
-      return read_ply_buffer(std::string_view(static_cast<const char*>(map), size), path);
+      return read_ply_buffer(std::string_view(static_cast<const char*>(map), size), path, cancel);
     }
   }
 #endif
   if (!std::filesystem::is_regular_file(path, ec)) {  // a pipe, say: no size to ask for
     std::ifstream in(path, std::ios::binary);
     if (!in) throw MeshFileError(path + ": cannot open file");
-    return read_ply(in, path);
+    return read_ply(in, path, cancel);
   }
   std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw MeshFileError(path + ": cannot open file");
@@ -546,8 +569,14 @@ TriangleMesh read_ply_file(const std::string& path) {
   // One buffer for the whole file, left uninitialised (the read fills it).
   std::unique_ptr<char[]> buffer(new char[static_cast<std::size_t>(size) + 1]);
   in.seekg(0);
-  if (!in.read(buffer.get(), size)) throw MeshFileError(path + ": read error");
-  return read_ply_buffer(std::string_view(buffer.get(), static_cast<std::size_t>(size)), path);
+  constexpr std::streamoff kPiece = std::streamoff{8} << 20;  // a cancel poll between pieces
+  for (std::streamoff done = 0; done < size; done += kPiece) {
+    throw_if_cancelled(cancel);
+    if (!in.read(buffer.get() + done, std::min(kPiece, size - done)))
+      throw MeshFileError(path + ": read error");
+  }
+  return read_ply_buffer(std::string_view(buffer.get(), static_cast<std::size_t>(size)), path,
+                         cancel);
 }
 
 }  // namespace sketch

@@ -36,7 +36,8 @@ using PrimRefs = std::vector<PrimRef, HugePageAllocator<PrimRef>>;
 PrimRefs make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers);
 
 /// build_sah / build_median over references (in index order, usable ones only).
-Bvh build_sah_refs(PrimRefs refs, const SahConfig& config);
-Bvh build_median_refs(PrimRefs refs, const MedianConfig& config);
+Bvh build_sah_refs(PrimRefs refs, const SahConfig& config, const CancelToken* cancel = nullptr);
+Bvh build_median_refs(PrimRefs refs, const MedianConfig& config,
+                      const CancelToken* cancel = nullptr);
 
 }  // namespace sketch::detail

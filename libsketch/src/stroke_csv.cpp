@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 
+#include "sketch/stroke.h"
+
 namespace sketch {
 namespace {
 
@@ -46,6 +48,7 @@ std::vector<PenSample> read_stroke_csv(std::istream& in, const std::string& name
   while (std::getline(in, line)) {
     ++number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    if (samples.size() == kMaxStrokeSamples) fail(stroke_sample_limit_message());
     const std::vector<std::string> cells = split(line);
     if (cells.size() != header.size())
       fail("expected " + std::to_string(header.size()) + " values, found " +

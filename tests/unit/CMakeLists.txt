@@ -2,6 +2,7 @@ add_executable(sketch_unit_tests
   bbox_test.cpp
   bvh_test.cpp
   camera_test.cpp
+  cancel_test.cpp
   closest_point_test.cpp
   mesh_test.cpp
   obj_file_test.cpp

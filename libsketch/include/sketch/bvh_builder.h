@@ -7,6 +7,7 @@
 
 #include "sketch/bbox.h"
 #include "sketch/bvh.h"
+#include "sketch/cancel.h"
 
 namespace sketch {
 
@@ -34,12 +35,14 @@ struct MedianConfig {
 /// centroid bounds and keeps the cheapest split, or makes a leaf when that is cheaper.
 /// Primitives with empty or non-finite boxes are left out of the tree. Large nodes are binned
 /// in parallel and subtrees built in parallel when config.threads != 1.
+/// Both builders poll `cancel` (optional) at every node of 4096 primitives or more, from every
+/// build thread, and throw Cancelled when it asks to stop.
 Bvh build_sah(std::span<const BBox> boxes, std::span<const Vec3f> centers,
-              const SahConfig& config = {});
+              const SahConfig& config = {}, const CancelToken* cancel = nullptr);
 
 /// Object-median builder: split at the median centroid along the longest axis of the centroid
 /// bounds. Cheap to build, and the baseline the SAH is compared against.
 Bvh build_median(std::span<const BBox> boxes, std::span<const Vec3f> centers,
-                 const MedianConfig& config = {});
+                 const MedianConfig& config = {}, const CancelToken* cancel = nullptr);
 
 }  // namespace sketch

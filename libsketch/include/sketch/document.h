@@ -48,7 +48,7 @@ struct Document {
 
 /// Limits that keep a hostile file from exhausting memory.
 inline constexpr std::size_t kMaxDocumentBytes = std::size_t{1} << 30;
-inline constexpr std::size_t kMaxStrokeSamples = 1'000'000;
+// kMaxStrokeSamples (sketch/stroke.h) limits each stroke's samples, as in stroke files.
 inline constexpr std::size_t kMaxDocumentItems = 1'000'000;  ///< strokes, meshes, planes, segments
 
 /// Reads a document. Throws DocumentError naming the file and the offending place

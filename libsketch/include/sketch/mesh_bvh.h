@@ -11,6 +11,7 @@
 
 #include "sketch/bvh.h"
 #include "sketch/bvh_builder.h"
+#include "sketch/cancel.h"
 #include "sketch/closest_point.h"
 #include "sketch/huge_page_allocator.h"
 #include "sketch/mesh.h"
@@ -49,6 +50,10 @@ struct MeshBvhOptions {
   /// Keep the binary tree after collapsing it (bvh() otherwise rebuilds it on first use, the
   /// same tree; the queries never need it).
   bool keep_binary_tree = false;
+  /// Polled as the build goes (between its stages, its chunks and at every node of 4096
+  /// triangles or more, from every build thread): the constructor throws Cancelled when it
+  /// asks to stop, and leaves nothing behind. Used by the constructor only (not kept).
+  const CancelToken* cancel = nullptr;
 };
 
 class MeshBvh {

@@ -4,6 +4,7 @@
 #include <istream>
 #include <string>
 
+#include "sketch/cancel.h"
 #include "sketch/mesh.h"
 #include "sketch/mesh_file_error.h"
 
@@ -26,7 +27,10 @@ namespace sketch {
 /// fewer than 3 coordinates, a coordinate beyond kMaxCoordinate, a face with fewer than 3
 /// vertices, a vertex index 0 or out of range (checked at the end of the file for positive
 /// indices). A file without vertices or faces is not an error: the mesh is then empty.
-TriangleMesh read_obj(std::istream& in, const std::string& name);
-TriangleMesh read_obj_file(const std::string& path);
+/// `cancel` (optional) is polled at the start and every 65536 statements; Cancelled is thrown
+/// when it asks to stop.
+TriangleMesh read_obj(std::istream& in, const std::string& name,
+                      const CancelToken* cancel = nullptr);
+TriangleMesh read_obj_file(const std::string& path, const CancelToken* cancel = nullptr);
 
 }  // namespace sketch

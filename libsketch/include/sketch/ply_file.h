@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "sketch/cancel.h"
 #include "sketch/mesh.h"
 #include "sketch/mesh_file_error.h"
 
@@ -20,11 +21,15 @@ namespace sketch {
 /// An ASCII body has one item per line (blank lines are skipped).
 /// Throws MeshFileError starting with `name`, naming the line (header, ASCII body) or the byte
 /// offset (binary body), the element and item ("face 17 of 200") and what is wrong.
-TriangleMesh read_ply_buffer(std::string_view bytes, const std::string& name);
-/// read_ply_buffer on everything left in `in`.
-TriangleMesh read_ply(std::istream& in, const std::string& name);
+/// `cancel` (optional) is polled at the start and every 65536 items; Cancelled is thrown when
+/// it asks to stop.
+TriangleMesh read_ply_buffer(std::string_view bytes, const std::string& name,
+                             const CancelToken* cancel = nullptr);
+/// read_ply_buffer on everything left in `in` (`cancel` is also polled between 64 KiB reads).
+TriangleMesh read_ply(std::istream& in, const std::string& name,
+                      const CancelToken* cancel = nullptr);
 /// read_ply_buffer on the file at `path`, memory-mapped where the system allows (else read
-/// into one buffer); errors name `path`.
-TriangleMesh read_ply_file(const std::string& path);
+/// into one buffer, `cancel` polled every 8 MiB); errors name `path`.
+TriangleMesh read_ply_file(const std::string& path, const CancelToken* cancel = nullptr);
 
 }  // namespace sketch

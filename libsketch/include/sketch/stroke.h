@@ -1,6 +1,7 @@
 // A stroke as drawn: every raw pen sample, the camera at drawing time and the settings used.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,12 @@ struct StrokeSettings {
 
   bool operator==(const StrokeSettings&) const = default;
 };
+
+/// The most samples one stroke may have. Stroke files (CSV) and documents refuse more, both
+/// with stroke_sample_limit_message(), so that a hostile file cannot exhaust memory.
+inline constexpr std::size_t kMaxStrokeSamples = 1'000'000;
+/// "more than the limit of 1000000 samples in one stroke"
+std::string stroke_sample_limit_message();
 
 struct Stroke {
   std::vector<PenSample> samples;

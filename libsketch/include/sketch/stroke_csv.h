@@ -19,7 +19,8 @@ class StrokeFileError : public std::runtime_error {
 
 /// Columns may come in any order; `x` and `y` are required, `pressure` (default 1), `time`
 /// (default: row index / 200 s), `tilt_x`, `tilt_y` optional; unknown columns are ignored.
-/// Errors name the file, the line and what is wrong.
+/// Errors name the file, the line and what is wrong; a row past kMaxStrokeSamples (sketch/stroke.h)
+/// is one, with stroke_sample_limit_message().
 std::vector<PenSample> read_stroke_csv(std::istream& in, const std::string& name);
 std::vector<PenSample> read_stroke_csv_file(const std::string& path);
 void write_stroke_csv(const std::vector<PenSample>& samples, std::ostream& out);

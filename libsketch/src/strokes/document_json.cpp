@@ -232,7 +232,10 @@ DrawnStroke stroke_from(const Json& j, const std::string& place, int meshes, int
                                                 std::to_string(surfaces));
 
   const std::string sp = dot(place, "samples");
-  const Json& samples = array(member(j, "samples", place), sp, kMaxStrokeSamples);
+  const Json& samples = member(j, "samples", place);
+  if (samples.is_array() && samples.size() > kMaxStrokeSamples)
+    fail(sp, stroke_sample_limit_message());
+  array(samples, sp, kMaxStrokeSamples);
   const std::size_t n = samples.size();
   d.stroke.samples.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

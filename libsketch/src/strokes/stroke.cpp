@@ -4,6 +4,10 @@
 
 namespace sketch {
 
+std::string stroke_sample_limit_message() {
+  return "more than the limit of " + std::to_string(kMaxStrokeSamples) + " samples in one stroke";
+}
+
 const char* placement_name(Placement p) {
   switch (p) {
     case Placement::meshes:
