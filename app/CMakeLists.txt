@@ -49,9 +49,11 @@ add_library(sketch_gui STATIC
   gui/camera_controller.cpp
   gui/document_commands.cpp
   gui/document_files.cpp
+  gui/live_preview.cpp
   gui/main_window.cpp
   gui/plane_gizmo.cpp
   gui/plane_panel.cpp
+  gui/pressure_curve_dialog.cpp
   gui/recovery_document_lock.cpp
   gui/recovery_files.cpp
   gui/recovery_prompt.cpp

@@ -11,7 +11,6 @@
 #include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMimeData>
@@ -22,6 +21,7 @@
 #include "document_files.h"
 #include "plane_gizmo.h"
 #include "plane_panel.h"
+#include "pressure_curve_dialog.h"
 #include "scan_jobs.h"
 #include "session.h"
 #include "sketch/curve.h"
@@ -77,6 +77,7 @@ MainWindow::MainWindow()
   connect(view_, &SketchView::stroke_finished, this, [this] { stroke_tool_->finish(); });
   connect(view_, &SketchView::picked, this, &MainWindow::on_picked);
   connect(view_, &SketchView::hovered, this, &MainWindow::on_hovered);
+  connect(view_, &SketchView::camera_moved, this, &MainWindow::on_camera_moved);
   connect(stroke_tool_.get(), &StrokeTool::stroke_added, this, [this](std::size_t i) {
     const LatencyStats l = stroke_tool_->last_latency();
     stroke_label_->setText(tr("last stroke: %1 ms project + fit, per sample p50 %2 ms, p95 %3 ms")
@@ -102,6 +103,10 @@ MainWindow::MainWindow()
   connect(plane_panel_, &PlanePanel::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   tablet_input_->restore_settings();
+  QString curve_error;
+  view_->set_pressure_curve(saved_pressure_curve(&curve_error));
+  if (!curve_error.isEmpty())
+    statusBar()->showMessage(tr("%1; using a linear curve").arg(curve_error), 6000);
   update_title();
   setAcceptDrops(true);
   resize(1280, 800);
@@ -152,11 +157,10 @@ void MainWindow::build_menus() {
       },
       QKeySequence::Delete);
   edit->addAction(tr("Pressure &curve…"), this, [this] {
-    bool ok = false;
-    const double g = QInputDialog::getDouble(this, tr("Pressure curve"),
-                                             tr("Exponent (1 linear, <1 softer, >1 firmer)"),
-                                             view_->pressure_gamma(), 0.2, 5.0, 2, &ok);
-    if (ok) view_->set_pressure_gamma(g);
+    PressureCurveDialog dialog(view_->pressure_curve(), this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    view_->set_pressure_curve(dialog.curve());
+    save_pressure_curve(dialog.curve());
   });
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
@@ -177,6 +181,7 @@ void MainWindow::build_menus() {
         name, this,
         [this, p = preset] {
           view_->camera_controller().preset(p, session_->bounds());
+          on_camera_moved();
           view_->render();
         },
         QKeySequence(key++));
@@ -344,6 +349,12 @@ void MainWindow::on_picked(double x, double y, ToolMode mode) {
   strokes_panel_->select(stroke);
   plane_panel_->set_picked(session_->scene().intersect(cam.ray(x, y)));
   on_strokes_changed();
+}
+
+void MainWindow::on_camera_moved() {
+  if (style_ != StrokeStyle::ribbon) return;
+  const Camera cam = view_->camera();
+  actors_->set_view_direction(normalize(cam.focal_point - cam.position));
 }
 
 void MainWindow::on_hovered(double x, double y) {

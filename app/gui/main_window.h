@@ -60,6 +60,8 @@ class MainWindow : public QMainWindow {
   void on_strokes_changed();
   void on_picked(double x, double y, ToolMode mode);
   void on_hovered(double x, double y);
+  /// Ribbons turn to face the new view direction.
+  void on_camera_moved();
   void update_title();
 
   std::unique_ptr<Session> session_;

@@ -126,6 +126,8 @@ void SceneActors::set_strokes(const std::vector<DisplayCurve>& curves, StrokeSty
   for (auto& a : strokes_)
     renderer_->RemoveActor(a);
   strokes_.clear();
+  ribbons_.clear();
+  view_direction_ = view_direction;
   for (const DisplayCurve& c : curves) {
     if (c.points.size() < 2) continue;
     std::vector<double> radii(c.widths.size());
@@ -145,10 +147,11 @@ void SceneActors::set_strokes(const std::vector<DisplayCurve>& curves, StrokeSty
       tube->CappingOn();
       mapper->SetInputConnection(tube->GetOutputPort());
     } else {
-      vtkNew<vtkRibbonFilter> ribbon;
+      auto ribbon = vtkSmartPointer<vtkRibbonFilter>::New();
       ribbon->SetInputData(line);
       ribbon->SetDefaultNormal(-view_direction.x, -view_direction.y, -view_direction.z);
       ribbon->UseDefaultNormalOn();
+      ribbons_.push_back(ribbon);
       // The ribbon scales its width from Width (smallest scalar) to Width * WidthFactor.
       const auto [lo, hi] = std::minmax_element(radii.begin(), radii.end());
       ribbon->VaryWidthOn();
@@ -171,20 +174,36 @@ void SceneActors::set_strokes(const std::vector<DisplayCurve>& curves, StrokeSty
   }
 }
 
+void SceneActors::set_view_direction(const Vec3d& d) {
+  // Panning and zooming keep the direction (up to rounding): the ribbons need not run again.
+  if (dot(d, view_direction_) > 1 - 1e-12) return;
+  view_direction_ = d;
+  for (auto& ribbon : ribbons_)
+    ribbon->SetDefaultNormal(-d.x, -d.y, -d.z);
+}
+
 void SceneActors::set_preview(const std::vector<Vec3d>& points) {
-  if (preview_) renderer_->RemoveActor(preview_);
-  preview_ = nullptr;
+  set_line(preview_, points);
+}
+
+void SceneActors::set_preview_tail(const std::vector<Vec3d>& points) {
+  set_line(preview_tail_, points);
+}
+
+void SceneActors::set_line(vtkSmartPointer<vtkActor>& actor, const std::vector<Vec3d>& points) {
+  if (actor) renderer_->RemoveActor(actor);
+  actor = nullptr;
   if (points.size() < 2) return;
   vtkNew<vtkPolyDataMapper> mapper;
   const Vec3d origin = display_origin(points);
   mapper->SetInputData(polyline(points, {}, origin));
-  preview_ = vtkSmartPointer<vtkActor>::New();
-  preview_->SetMapper(mapper);
-  preview_->SetPosition(origin.x, origin.y, origin.z);
-  preview_->GetProperty()->SetColor(1.0, 0.85, 0.2);
-  preview_->GetProperty()->SetLineWidth(2.0);
-  preview_->GetProperty()->LightingOff();
-  renderer_->AddActor(preview_);
+  actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->SetPosition(origin.x, origin.y, origin.z);
+  actor->GetProperty()->SetColor(1.0, 0.85, 0.2);
+  actor->GetProperty()->SetLineWidth(2.0);
+  actor->GetProperty()->LightingOff();
+  renderer_->AddActor(actor);
 }
 
 }  // namespace sketch::gui

@@ -17,6 +17,7 @@
 class vtkActor;
 class vtkPolyData;
 class vtkRenderer;
+class vtkRibbonFilter;
 
 namespace sketch::gui {
 
@@ -43,13 +44,21 @@ class SceneActors {
   void set_planes(const std::vector<DrawingPlane>& planes, int active, const WorldBounds& scene_bounds);
   void set_strokes(const std::vector<DisplayCurve>& curves, StrokeStyle style,
                    const Vec3d& view_direction);
-  /// The stroke being drawn, as a thin polyline; empty clears it.
+  /// Turns the ribbons (if that is the style) to face a new view direction. Cheap: only the
+  /// ribbon filters run again, at the next render; the curves are not evaluated again.
+  void set_view_direction(const Vec3d& view_direction);
+  /// The stroke being drawn, as a thin polyline in two parts: the part that changes rarely and
+  /// its end, which changes with every sample (they share their joining point); empty clears.
   void set_preview(const std::vector<Vec3d>& points);
+  void set_preview_tail(const std::vector<Vec3d>& points);
 
  private:
   vtkRenderer* renderer_;
   std::vector<vtkSmartPointer<vtkActor>> meshes_, planes_, strokes_;
-  vtkSmartPointer<vtkActor> preview_;
+  std::vector<vtkSmartPointer<vtkRibbonFilter>> ribbons_;  ///< of strokes_, in ribbon style
+  Vec3d view_direction_;                                   ///< the ribbons face -this
+  void set_line(vtkSmartPointer<vtkActor>& actor, const std::vector<Vec3d>& points);
+  vtkSmartPointer<vtkActor> preview_, preview_tail_;
 };
 
 /// A polyline (one line cell) with a "width" point array when widths are given, its points

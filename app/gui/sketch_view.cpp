@@ -7,6 +7,7 @@
 #include <QTimer>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace sketch::gui {
@@ -61,12 +62,15 @@ void SketchView::set_mode(ToolMode mode) {
   setCursor(mode == ToolMode::draw ? Qt::CrossCursor : Qt::ArrowCursor);
 }
 
-double SketchView::sample_time(QInputEvent*) {
-  return stroke_clock_.isValid() ? stroke_clock_.nsecsElapsed() * 1e-9 : 0.0;
+double SketchView::sample_time(const QInputEvent* event) const {
+  // When the event happened (the window system's clock), not when it is handled: events queue
+  // up while a frame renders. An event stamped before the first one counts as the start.
+  const auto ms = static_cast<qint64>(event->timestamp()) - static_cast<qint64>(stroke_start_ms_);
+  return static_cast<double>(std::max<qint64>(ms, 0)) / 1000.0;
 }
 
-void SketchView::begin_stroke(PenSample s) {
-  stroke_clock_.start();
+void SketchView::begin_stroke(PenSample s, ulong timestamp) {
+  stroke_start_ms_ = timestamp;
   s.time = 0;
   stroke_active_ = true;
   emit stroke_started(s, camera());
@@ -125,7 +129,7 @@ bool SketchView::handle_mouse(QEvent* event) {
           drag_ = Drag::draw;
           PenSample s = to_display(pos.x(), pos.y());
           s.pressure = 1.0;  // the mouse draws with constant pressure
-          begin_stroke(s);
+          begin_stroke(s, m->timestamp());
           break;
         }
         case ToolMode::plane:
@@ -187,7 +191,7 @@ bool SketchView::handle_tablet(QTabletEvent* t) {
   t->accept();
   const QPointF pos = t->posF();
   PenSample s = to_display(pos.x(), pos.y());
-  s.pressure = std::pow(std::clamp(t->pressure(), 0.0, 1.0), pressure_gamma_);
+  s.pressure = pressure_curve_(t->pressure());
   s.tilt_x = t->xTilt();
   s.tilt_y = -t->yTilt();  // Qt's y tilt points down the screen; ours up, like display y
   const bool eraser = t->pointerType() == QTabletEvent::Eraser;
@@ -199,7 +203,7 @@ bool SketchView::handle_tablet(QTabletEvent* t) {
         emit picked(s.x, s.y, ToolMode::erase);
       } else if (mode_ == ToolMode::draw) {
         drag_ = Drag::draw;
-        begin_stroke(s);
+        begin_stroke(s, t->timestamp());
       } else if (mode_ == ToolMode::select) {
         emit picked(s.x, s.y, ToolMode::select);
       }

@@ -17,6 +17,7 @@
 #include "camera_controller.h"
 #include "sketch/camera.h"
 #include "sketch/pen_sample.h"
+#include "sketch/tablet/pressure_curve.h"
 
 class vtkRenderer;
 class vtkGenericOpenGLRenderWindow;
@@ -42,9 +43,10 @@ class SketchView : public QVTKOpenGLNativeWidget {
 
   ToolMode mode() const { return mode_; }
   void set_mode(ToolMode mode);
-  /// Exponent applied to pen pressure (1 = linear, < 1 softer, > 1 firmer).
-  void set_pressure_gamma(double gamma) { pressure_gamma_ = gamma; }
-  double pressure_gamma() const { return pressure_gamma_; }
+  /// The response to pen pressure (Edit › Pressure curve), for Qt tablet events and raw HID
+  /// tablets alike (TabletPen reads it here).
+  void set_pressure_curve(const tablet::PressureCurve& curve) { pressure_curve_ = curve; }
+  const tablet::PressureCurve& pressure_curve() const { return pressure_curve_; }
   bool drawing() const { return stroke_active_; }
 
   /// Renders now, and records how long it took.
@@ -70,23 +72,25 @@ class SketchView : public QVTKOpenGLNativeWidget {
  private:
   bool handle_mouse(QEvent* event);
   bool handle_tablet(QTabletEvent* event);
-  void begin_stroke(PenSample s);
+  /// `timestamp`: the first event's, in milliseconds (QInputEvent::timestamp()).
+  void begin_stroke(PenSample s, ulong timestamp);
   void add_sample(PenSample s);
   void end_stroke();
-  double sample_time(QInputEvent* event);
+  /// Seconds from the stroke's first event to `event`, by the events' own timestamps.
+  double sample_time(const QInputEvent* event) const;
 
   vtkNew<vtkGenericOpenGLRenderWindow> window_;
   vtkNew<vtkRenderer> renderer_;
   std::unique_ptr<CameraController> controller_;
   ToolMode mode_ = ToolMode::draw;
-  double pressure_gamma_ = 1.0;
+  tablet::PressureCurve pressure_curve_;
 
   enum class Drag { none, rotate, pan, draw, erase, pass_to_vtk };
   Drag drag_ = Drag::none;
   QPointF last_pos_;
   bool stroke_active_ = false;
   bool tablet_down_ = false;
-  QElapsedTimer stroke_clock_;
+  ulong stroke_start_ms_ = 0;  ///< timestamp of the stroke's first event
   bool render_pending_ = false;
   std::vector<double> render_ms_;
 };

@@ -41,6 +41,7 @@ void StrokeTool::begin(const PenSample& sample, const Camera& camera) {
   samples_.clear();
   latency_ms_.clear();
   projector_ = std::make_unique<StrokeProjector>(session_.scene(), camera_, settings_for(session_));
+  preview_ = std::make_unique<LivePreview>(camera_, settings_for(session_));
   add(sample);
 }
 
@@ -49,33 +50,33 @@ void StrokeTool::add(const PenSample& sample) {
   QElapsedTimer timer;
   timer.start();
   samples_.push_back(sample);
-  projector_->add(sample);
-  update_preview();
+  update_preview(projector_->add(sample));
   latency_ms_.push_back(timer.nsecsElapsed() * 1e-6);
   view_.request_render();
 }
 
-void StrokeTool::update_preview() {
-  // The live curve: what has been placed so far, fitted, as a thin line over the surface. The
-  // finished stroke is drawn with its width instead.
-  const ProjectedStroke& projected = projector_->result();
-  std::vector<Vec3d> line;
-  if (projected.hit_count() >= 2) {
-    const Stroke stroke{samples_, camera_, settings_for(session_)};
-    const auto pieces = evaluate_curve_geometry(fit_stroke(stroke, projected), 1.0, 4);
-    if (!pieces.empty()) {
-      // Lift the line a little towards the eye so the surface does not hide it.
-      for (const CurvePoint& p : pieces.back())
-        line.push_back(p.position + (camera_.position - p.position) * 2e-3);
-    }
-  }
-  actors_.set_preview(line);
+void StrokeTool::update_preview(std::size_t first_changed) {
+  // The live curve, as a thin line over the surface; the finished stroke is drawn with its width
+  // instead. Only its end changes with every sample: the settled part is sent again only when
+  // it grew.
+  const auto lifted = [this](const std::vector<Vec3d>& points) {
+    // A little towards the eye, so the surface does not hide the line.
+    std::vector<Vec3d> line;
+    line.reserve(points.size());
+    for (const Vec3d& p : points)
+      line.push_back(p + (camera_.position - p) * 2e-3);
+    return line;
+  };
+  if (preview_->update(projector_->result(), samples_, first_changed))
+    actors_.set_preview(lifted(preview_->settled()));
+  actors_.set_preview_tail(lifted(preview_->tail()));
 }
 
 void StrokeTool::finish() {
   if (!projector_) return;
   projector_.reset();
   actors_.set_preview({});
+  actors_.set_preview_tail({});
   QElapsedTimer timer;
   timer.start();
   Stroke stroke{samples_, camera_, settings_for(session_)};

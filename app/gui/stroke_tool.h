@@ -1,5 +1,6 @@
 // Drawing: pen samples from the view are projected into the scene as they arrive, the curve is
-// refitted and shown live, and the finished stroke enters the document as one undoable step.
+// fitted and shown live (LivePreview: a bounded refit per sample), and the finished stroke is
+// fitted whole and enters the document as one undoable step.
 // Also measures the latency from a sample to the updated curve.
 #pragma once
 
@@ -9,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "live_preview.h"
 #include "sketch/camera.h"
 #include "sketch/pen_sample.h"
 #include "sketch/projection.h"
@@ -27,6 +29,9 @@ struct LatencyStats {
 /// Median, 95th percentile and maximum of a list of milliseconds.
 LatencyStats stats_of(std::vector<double> ms);
 
+/// The fitting the live preview did for the stroke in progress (or the last one).
+using PreviewWork = LivePreview::Work;
+
 class StrokeTool : public QObject {
   Q_OBJECT
  public:
@@ -42,13 +47,19 @@ class StrokeTool : public QObject {
   LatencyStats last_latency() const;
   /// Milliseconds to project and fit the last finished stroke.
   double last_stroke_ms() const { return last_stroke_ms_; }
+  PreviewWork preview_work() const { return preview_ ? preview_->work() : PreviewWork{}; }
+  /// The live preview of the stroke in progress: world points on the fitted curve, before the
+  /// display lifts them towards the eye.
+  std::vector<Vec3d> preview_points() const {
+    return preview_ ? preview_->points() : std::vector<Vec3d>{};
+  }
 
  signals:
   void stroke_added(std::size_t index);
   void stroke_missed();  ///< finished without a single point on any surface
 
  private:
-  void update_preview();
+  void update_preview(std::size_t first_changed);
 
   Session& session_;
   SceneActors& actors_;
@@ -58,6 +69,7 @@ class StrokeTool : public QObject {
   std::vector<PenSample> samples_;
   std::vector<double> latency_ms_;
   double last_stroke_ms_ = 0;
+  std::unique_ptr<LivePreview> preview_;
 };
 
 }  // namespace sketch::gui

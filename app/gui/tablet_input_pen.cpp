@@ -31,8 +31,7 @@ void TabletPen::set_map(const PenFieldMap& map) {
 PenSample TabletPen::sample_of(const TabletReport& report, double time_origin) const {
   const PenReportLayout* layout = map_.find(report.report_id);
   const AreaMapping mapping = view_area_mapping(view_, layout ? *layout : PenReportLayout{});
-  const PressureCurve curve = PressureCurve::gamma(view_.pressure_gamma());
-  return to_pen_sample(report, mapping, curve, time_origin);
+  return to_pen_sample(report, mapping, view_.pressure_curve(), time_origin);
 }
 
 void TabletPen::feed(const TabletReport& report) {

@@ -9,8 +9,12 @@ namespace sketch::gui {
 using namespace sketch::tablet;
 
 namespace {
-constexpr std::size_t fast_batch = 64;  ///< events per timer tick when playing fast
-}
+/// Playing fast, each event-loop turn plays reports for at least this long, and at least as long
+/// as the rest of the loop took since the last turn (mostly rendering the view): a slow renderer
+/// (software GL draws a big scan in hundreds of milliseconds) gets at most about half the time,
+/// instead of a frame every few reports.
+constexpr std::int64_t fast_slice_ns = 16'000'000;
+}  // namespace
 
 HidPlayback::HidPlayback(HidRecording recording, PlaybackSpeed speed, QObject* parent)
     : QObject(parent),
@@ -25,6 +29,7 @@ HidPlayback::HidPlayback(HidRecording recording, PlaybackSpeed speed, QObject* p
 void HidPlayback::start() {
   next_ = 0;
   running_ = true;
+  last_tick_end_ns_ = -1;
   clock_.start();
   timer_.start(0);
 }
@@ -38,12 +43,17 @@ void HidPlayback::tick() {
   if (!running_) return;
   const auto& events = recording_.events;
   const std::int64_t t0 = events.empty() ? 0 : events.front().time_us;
-  const std::int64_t now_us = clock_.nsecsElapsed() / 1000;
+  const std::int64_t start_ns = clock_.nsecsElapsed(), now_us = start_ns / 1000;
+  const std::int64_t slice_ns =
+      std::max(fast_slice_ns, last_tick_end_ns_ < 0 ? 0 : start_ns - last_tick_end_ns_);
   std::size_t batch = 0;
   while (running_ && next_ < events.size()) {
     const HidEvent& e = events[next_];
     const std::int64_t due = e.time_us - t0;
-    if (speed_ == PlaybackSpeed::realtime ? due > now_us : batch == fast_batch) break;
+    if (speed_ == PlaybackSpeed::realtime
+            ? due > now_us
+            : batch > 0 && clock_.nsecsElapsed() - start_ns >= slice_ns)
+      break;
     ++next_;
     ++batch;
     std::optional<TabletReport> r;
@@ -61,6 +71,7 @@ void HidPlayback::tick() {
     return;
   }
   if (speed_ == PlaybackSpeed::fast) {
+    last_tick_end_ns_ = clock_.nsecsElapsed();
     timer_.start(0);
   } else {
     const std::int64_t wait_us = events[next_].time_us - t0 - clock_.nsecsElapsed() / 1000;

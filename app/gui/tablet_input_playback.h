@@ -1,12 +1,13 @@
 // Playing a .hid recording into the view as if drawn: a QTimer on the UI thread delivers each
 // decoded report when its recorded timestamp comes (real time), or as fast as possible (in
-// batches, so the window stays responsive) for tests and quick demos.
+// time slices, so the window stays responsive) for tests and quick demos.
 #pragma once
 
 #include <QElapsedTimer>
 #include <QObject>
 #include <QTimer>
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 
@@ -48,6 +49,7 @@ class HidPlayback : public QObject {
   QElapsedTimer clock_;
   std::size_t next_ = 0;
   bool running_ = false;
+  std::int64_t last_tick_end_ns_ = -1;  ///< on clock_, when the last fast turn ended
 };
 
 }  // namespace sketch::gui

@@ -17,6 +17,7 @@
 #include <QTest>
 #include <QThread>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <fstream>
@@ -25,6 +26,7 @@
 #include "document_files.h"
 #include "main_window.h"
 #include "session.h"
+#include "sketch/document.h"
 #include "sketch/mesh_bvh.h"
 #include "sketch/off_file.h"
 #include "sketch/tablet/area_mapping.h"
@@ -184,7 +186,7 @@ class TabletInputTest : public QObject {
       const AreaMapping mapping(s);
       PenSample p;
       mapping.map(r->u, r->v, p.x, p.y);
-      p.pressure = std::pow(r->pressure, view.pressure_gamma());
+      p.pressure = view.pressure_curve()(r->pressure);
       p.time = r->time - t0;
       strokes.back().push_back(p);
     }
@@ -222,7 +224,7 @@ class TabletInputTest : public QObject {
 
   void replayedRecordingDrawsWhereTheMappingSays() {
     auto w = open_ball();
-    w->view().set_pressure_gamma(0.7);
+    w->view().set_pressure_curve(PressureCurve::gamma(0.7));
     const HidRecording part = slice(xppen_, 2000, 3100);
     TabletInput& input = w->tablet_input();
     QSignalSpy done(&input, &TabletInput::replay_finished);
@@ -440,22 +442,84 @@ class TabletInputTest : public QObject {
     QVERIFY(hid_devices_problem({}, "hidapi failed", dev.path()).contains("hidapi failed"));
   }
 
+  /// Runs the app on the ball with `extra` arguments, a screenshot and --quit; returns the
+  /// screenshot.
+  QImage run_app_on_ball(const QStringList& extra, const QString& png) {
+    QProcess app;
+    app.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    app.start(SKETCH_APP,
+              QStringList{"--mesh", ball_} + extra + QStringList{"--screenshot", png, "--quit"});
+    if (!app.waitForFinished(120000)) return {};
+    if (app.exitStatus() != QProcess::NormalExit || app.exitCode() != 0) return {};
+    return QImage(png).convertToFormat(QImage::Format_RGB32);
+  }
+
   void commandLineReplaysIntoTheView() {
-    const HidRecording rec = encode_path(xppen_, line_path(0.4, 0.6, 80, false));
+    const double u0 = 0.4, u1 = 0.6;
+    const int down = 80;
+    const HidRecording rec = encode_path(xppen_, line_path(u0, u1, down, false));
     const QString hid = dir_.path() + "/line.hid";
     {
       std::ofstream out(hid.toStdString());
       write_hid_recording(out, rec);
     }
-    const QString png = dir_.path() + "/replayed.png";
-    QProcess app;
-    app.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-    app.start(SKETCH_APP, {"--mesh", ball_, "--replay-hid", hid, "--replay-fast", "--screenshot",
-                           png, "--quit"});
-    QVERIFY(app.waitForFinished(120000));
-    QCOMPARE(app.exitStatus(), QProcess::NormalExit);
-    QCOMPARE(app.exitCode(), 0);
-    QVERIFY(QFile::exists(png));
+    const QString doc = dir_.path() + "/replayed.sketch.json";
+    const QImage shot = run_app_on_ball({"--replay-hid", hid, "--replay-fast", "--save", doc},
+                                        dir_.path() + "/replayed.png");
+    QVERIFY(!shot.isNull());
+    // The control: the same start, nothing replayed.
+    const QImage bare = run_app_on_ball({}, dir_.path() + "/bare.png");
+    QVERIFY(!bare.isNull());
+    QCOMPARE(bare.size(), shot.size());
+
+    // The document the run saved holds the stroke: one sample per report with the tip down,
+    // where the letterboxed mapping puts it (the tablet, 13551 x 7662, is wider than the view:
+    // x = u * width, y = height / 2 + (0.5 - v) * width / aspect), every point on the ball.
+    const Document saved = load_document(doc.toStdString());
+    QCOMPARE(saved.strokes.size(), std::size_t{1});
+    const DrawnStroke& stroke = saved.strokes[0];
+    const auto& samples = stroke.stroke.samples;
+    QCOMPARE(samples.size(), std::size_t(down));
+    const double vw = stroke.stroke.camera.viewport_width,
+                 vh = stroke.stroke.camera.viewport_height;
+    const double aspect = 13551.0 / 7662.0;
+    QVERIFY(vw / vh < aspect);
+    const double line_y = vh / 2 + (0.5 - line_v) * vw / aspect;
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const double u = u0 + (u1 - u0) * double(i) / (down - 1);
+      QVERIFY2(std::abs(samples[i].x - u * vw) < 0.05, qPrintable(QString::number(i)));
+      QVERIFY2(std::abs(samples[i].y - line_y) < 0.05, qPrintable(QString::number(i)));
+    }
+    check_on_mesh(stroke, down);
+
+    // The screenshot shows it: the pixels that differ from the control are along that line
+    // (image rows run downwards), and they run from one end of it to the other.
+    QCOMPARE(shot.width(), int(vw));
+    QCOMPARE(shot.height(), int(vh));
+    const int row = int(std::lround(vh - line_y));
+    int changed = 0, on_line = 0, near_start = 0, near_end = 0;
+    for (int y = 0; y < shot.height(); ++y)
+      for (int x = 0; x < shot.width(); ++x) {
+        const QRgb a = shot.pixel(x, y), b = bare.pixel(x, y);
+        const int diff = std::max({std::abs(qRed(a) - qRed(b)), std::abs(qGreen(a) - qGreen(b)),
+                                   std::abs(qBlue(a) - qBlue(b))});
+        if (diff <= 48) continue;
+        ++changed;
+        if (std::abs(y - row) > 6 || x < u0 * vw - 6 || x > u1 * vw + 6) continue;
+        ++on_line;
+        near_start += x < (u0 + 0.02) * vw;
+        near_end += x > (u1 - 0.02) * vw;
+      }
+    const QString counts = QString(
+                               "%1 changed pixels, %2 on the stroke's line (%3 near its start, "
+                               "%4 near its end)")
+                               .arg(changed)
+                               .arg(on_line)
+                               .arg(near_start)
+                               .arg(near_end);
+    QVERIFY2(on_line > 0.1 * vw, qPrintable(counts));
+    QVERIFY2(on_line > 0.97 * changed, qPrintable(counts));
+    QVERIFY2(near_start > 0 && near_end > 0, qPrintable(counts));
 
     QProcess bad;
     bad.start(SKETCH_APP, {"--mesh", ball_, "--replay-hid", dir_.path() + "/none.hid", "--quit"});

@@ -1,8 +1,10 @@
 #include "sketch/tablet/pressure_curve.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace sketch::tablet {
 
@@ -57,6 +59,90 @@ double PressureCurve::operator()(double p) const {
     }
   }
   return p;
+}
+
+std::array<double, 4> PressureCurve::control_points() const {
+  if (kind_ == Kind::bezier) return {x1_, y1_, x2_, y2_};
+  return {1.0 / 3, 1.0 / 3, 2.0 / 3, 2.0 / 3};
+}
+
+namespace {
+
+std::string shortest(double v) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
+}
+
+std::vector<std::string_view> fields_of(std::string_view text) {
+  std::vector<std::string_view> fields;
+  std::size_t i = 0;
+  while (i < text.size()) {
+    while (i < text.size() && (text[i] == ' ' || text[i] == '\t'))
+      ++i;
+    const std::size_t start = i;
+    while (i < text.size() && text[i] != ' ' && text[i] != '\t')
+      ++i;
+    if (i > start) fields.push_back(text.substr(start, i - start));
+  }
+  return fields;
+}
+
+double number_of(std::string_view field, std::string_view text) {
+  double v = 0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v))
+    throw std::invalid_argument("pressure curve \"" + std::string(text) + "\": \"" +
+                                std::string(field) + "\" is not a finite number");
+  return v;
+}
+
+}  // namespace
+
+std::string PressureCurve::to_string() const {
+  switch (kind_) {
+    case Kind::identity:
+      return "identity";
+    case Kind::gamma:
+      return "gamma " + shortest(gamma_);
+    case Kind::bezier:
+      return "bezier " + shortest(x1_) + " " + shortest(y1_) + " " + shortest(x2_) + " " +
+             shortest(y2_);
+  }
+  return "identity";
+}
+
+PressureCurve PressureCurve::from_string(std::string_view text) {
+  const std::vector<std::string_view> f = fields_of(text);
+  const std::string quoted = "pressure curve \"" + std::string(text) + "\": ";
+  auto expect_count = [&](std::size_t n) {
+    if (f.size() != n)
+      throw std::invalid_argument(quoted + "\"" + std::string(f[0]) + "\" takes " +
+                                  std::to_string(n - 1) + " numbers");
+  };
+  if (f.empty()) throw std::invalid_argument(quoted + "empty");
+  try {
+    if (f[0] == "identity") {
+      expect_count(1);
+      return {};
+    }
+    if (f[0] == "gamma") {
+      expect_count(2);
+      return gamma(number_of(f[1], text));
+    }
+    if (f[0] == "bezier") {
+      expect_count(5);
+      const double x1 = number_of(f[1], text), y1 = number_of(f[2], text),
+                   x2 = number_of(f[3], text), y2 = number_of(f[4], text);
+      if (y1 < 0 || y1 > 1 || y2 < 0 || y2 > 1)
+        throw std::invalid_argument("control points need y in 0..1");
+      return bezier(x1, y1, x2, y2);
+    }
+  } catch (const std::invalid_argument& e) {
+    const std::string what = e.what();
+    throw std::invalid_argument(what.rfind("pressure curve \"", 0) == 0 ? what : quoted + what);
+  }
+  throw std::invalid_argument(quoted + "expected identity, gamma G or bezier X1 Y1 X2 Y2");
 }
 
 }  // namespace sketch::tablet

@@ -3,6 +3,7 @@ add_executable(sketch_tablet_tests
   descriptor_summary_test.cpp
   hid_descriptor_test.cpp
   hid_recording_test.cpp
+  pressure_curve_test.cpp
   real_tablets_test.cpp
   recording_header_test.cpp
   report_codec_test.cpp
