@@ -8,8 +8,8 @@
 #include <array>
 #include <vector>
 
-#include "sketch/bbox.h"
 #include "sketch/affine_transform.h"
+#include "sketch/bbox.h"
 #include "sketch/mesh.h"
 #include "sketch/plane.h"
 #include "sketch/vec.h"
@@ -41,7 +41,8 @@ class SceneActors {
   void add_mesh(vtkPolyData* surface, const AffineTransform& placement);
   void clear_meshes();
   /// Grid size used for unbounded planes.
-  void set_planes(const std::vector<DrawingPlane>& planes, int active, const WorldBounds& scene_bounds);
+  void set_planes(const std::vector<DrawingPlane>& planes, int active,
+                  const WorldBounds& scene_bounds);
   void set_strokes(const std::vector<DisplayCurve>& curves, StrokeStyle style,
                    const Vec3d& view_direction);
   /// Turns the ribbons (if that is the style) to face a new view direction. Cheap: only the

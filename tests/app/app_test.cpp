@@ -478,8 +478,9 @@ class AppTest : public QObject {
     };
     const int near_stroke = stroke_pixels(near_image), far_stroke = stroke_pixels(far_image);
     QVERIFY2(near_stroke > 150, qPrintable(QString::number(near_stroke)));
-    QVERIFY2(std::abs(far_stroke - near_stroke) < 0.05 * near_stroke,
-             qPrintable(QString("stroke pixels: %1 far, %2 near").arg(far_stroke).arg(near_stroke)));
+    QVERIFY2(
+        std::abs(far_stroke - near_stroke) < 0.05 * near_stroke,
+        qPrintable(QString("stroke pixels: %1 far, %2 near").arg(far_stroke).arg(near_stroke)));
     const auto d = testing::compare_images(far_image, near_image, 48);
     QVERIFY(d.comparable);
     if (d.changed_fraction > 0.002) {

@@ -240,7 +240,8 @@ TEST(CliErrors, BadMeshFilesNameTheFile) {
   expect_error(dir.write("cube.xyz", "1 2 3\n"), "unknown mesh format '.xyz'");
   expect_error(dir.write("bad.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n"),
                ":6: face 0: vertex index '9'");
-  expect_error(dir.write("garbage.ply", "this is not a ply file\n"), "garbage.ply:1: not a PLY file");
+  expect_error(dir.write("garbage.ply", "this is not a ply file\n"),
+               "garbage.ply:1: not a PLY file");
   expect_error(dir.write("points.obj", "v 0 0 0\nv 1 0 0\n"), "holds no triangles");
 }
 
