@@ -52,8 +52,16 @@ endforeach()
 # stay in tests/fuzz/regressions/<format>.
 foreach(format ply obj off)
   set(target fuzz_${format})
-  add_executable(${target} ${format}_fuzz.cpp ${CMAKE_SOURCE_DIR}/libsketch/src/${format}_file.cpp
+  # OBJ and OFF are text read from a stream and share one target source; PLY reads a buffer.
+  if(format STREQUAL "ply")
+    set(source ply_fuzz.cpp)
+  else()
+    set(source text_mesh_fuzz.cpp)
+  endif()
+  add_executable(${target} ${source} ${CMAKE_SOURCE_DIR}/libsketch/src/${format}_file.cpp
     ${CMAKE_SOURCE_DIR}/libsketch/src/mesh.cpp)
+  string(TOUPPER ${format} upper)
+  target_compile_definitions(${target} PRIVATE SKETCH_FUZZ_${upper})
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
   target_compile_features(${target} PRIVATE cxx_std_20)
   target_compile_options(${target} PRIVATE -g -O1 -fno-omit-frame-pointer

@@ -1,22 +1,17 @@
 // libFuzzer target: arbitrary bytes as a PLY file. Reading either succeeds or throws
 // MeshFileError (any other exception, a crash or a sanitizer report is a finding); a mesh that
-// reads has every triangle on vertices it has.
+// reads passes check_mesh.
 #include <cstdint>
 #include <string_view>
 
-#include "fuzz_common.h"
+#include "mesh_check.h"
 #include "sketch/ply_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  sketch::TriangleMesh mesh;
   try {
-    mesh = sketch::read_ply_buffer(bytes, "fuzz.ply");
+    check_mesh(sketch::read_ply_buffer(bytes, "fuzz.ply"));
   } catch (const sketch::MeshFileError&) {
-    return 0;
   }
-  for (const auto& t : mesh.triangles)
-    for (std::uint32_t i : t)
-      FUZZ_CHECK(i < mesh.positions.size());
   return 0;
 }

@@ -1,0 +1,14 @@
+// Shared by the mesh reader fuzz targets: what every mesh a reader returns must satisfy.
+#pragma once
+
+#include <cstdint>
+
+#include "fuzz_common.h"
+#include "sketch/mesh.h"
+
+/// Every triangle uses vertices the mesh has.
+inline void check_mesh(const sketch::TriangleMesh& mesh) {
+  for (const auto& t : mesh.triangles)
+    for (std::uint32_t i : t)
+      FUZZ_CHECK(i < mesh.positions.size());
+}
