@@ -121,51 +121,45 @@ inline T load(const char* p) {
   return std::bit_cast<T>(u);
 }
 
+/// f(value) for the PLY scalar of type t at p, loaded as its own C++ type.
+template <bool Swap, typename F>
+inline auto with_scalar(Type t, const char* p, F&& f) {
+  switch (t) {
+    case Type::kInt8:
+      return f(load<std::int8_t, Swap>(p));
+    case Type::kUint8:
+      return f(load<std::uint8_t, Swap>(p));
+    case Type::kInt16:
+      return f(load<std::int16_t, Swap>(p));
+    case Type::kUint16:
+      return f(load<std::uint16_t, Swap>(p));
+    case Type::kInt32:
+      return f(load<std::int32_t, Swap>(p));
+    case Type::kUint32:
+      return f(load<std::uint32_t, Swap>(p));
+    case Type::kFloat32:
+      return f(load<float, Swap>(p));
+    case Type::kFloat64:
+      break;
+  }
+  return f(load<double, Swap>(p));
+}
+
 /// Any PLY scalar at p, as a double (exact for every type but float64, which is itself).
 template <bool Swap>
 inline double load_double(Type t, const char* p) {
-  switch (t) {
-    case Type::kInt8:
-      return load<std::int8_t, Swap>(p);
-    case Type::kUint8:
-      return load<std::uint8_t, Swap>(p);
-    case Type::kInt16:
-      return load<std::int16_t, Swap>(p);
-    case Type::kUint16:
-      return load<std::uint16_t, Swap>(p);
-    case Type::kInt32:
-      return load<std::int32_t, Swap>(p);
-    case Type::kUint32:
-      return load<std::uint32_t, Swap>(p);
-    case Type::kFloat32:
-      return load<float, Swap>(p);
-    case Type::kFloat64:
-      return load<double, Swap>(p);
-  }
-  return 0;
+  return with_scalar<Swap>(t, p, [](auto v) { return static_cast<double>(v); });
 }
 
 /// An integer PLY scalar at p (t must be an integer type; float types give 0).
 template <bool Swap>
 inline std::int64_t load_integer(Type t, const char* p) {
-  switch (t) {
-    case Type::kInt8:
-      return load<std::int8_t, Swap>(p);
-    case Type::kUint8:
-      return load<std::uint8_t, Swap>(p);
-    case Type::kInt16:
-      return load<std::int16_t, Swap>(p);
-    case Type::kUint16:
-      return load<std::uint16_t, Swap>(p);
-    case Type::kInt32:
-      return load<std::int32_t, Swap>(p);
-    case Type::kUint32:
-      return load<std::uint32_t, Swap>(p);
-    case Type::kFloat32:
-    case Type::kFloat64:
-      break;
-  }
-  return 0;
+  return with_scalar<Swap>(t, p, [](auto v) -> std::int64_t {
+    if constexpr (std::is_floating_point_v<decltype(v)>)
+      return 0;
+    else
+      return static_cast<std::int64_t>(v);
+  });
 }
 
 // ---- ASCII tokens: the whole token must be the number (std::from_chars, so "nan" and "inf"
