@@ -2,28 +2,71 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-add_library(sketch
-  src/bbox.cpp
-  src/bvh.cpp
-  src/bvh_builder.cpp
-  src/camera.cpp
-  src/closest_point.cpp
-  src/huge_page_allocator.cpp
-  src/mesh.cpp
-  src/mesh_bvh.cpp
-  src/obj_file.cpp
-  src/off_file.cpp
-  src/plane.cpp
-  src/plane_fit.cpp
-  src/ply_file.cpp
-  src/stroke_csv.cpp
-  src/triangle.cpp
-  src/wide_bvh.cpp
+# The sources, one folder a concept; include/sketch/<concept>/ holds the same concepts' headers.
+add_library(sketch)
+# geometry: vectors, boxes, rays, triangles, planes and affine transforms.
+target_sources(sketch PRIVATE
+  src/geometry/affine_transform.cpp
+  src/geometry/bbox.cpp
+  src/geometry/plane.cpp
+  src/geometry/plane_fit.cpp
+  src/geometry/triangle.cpp
+)
+# bvh: the BVH: SAH build, the 8-wide tree, ray and nearest-point queries, stroke coherence.
+target_sources(sketch PRIVATE
+  src/bvh/bvh.cpp
+  src/bvh/bvh_builder.cpp
+  src/bvh/closest_point.cpp
+  src/bvh/huge_page_allocator.cpp
+  src/bvh/mesh_bvh.cpp
+  src/bvh/wide_bvh.cpp
+)
+# camera: the camera contract: display points to rays, and its JSON form.
+target_sources(sketch PRIVATE
+  src/camera/camera.cpp
+  src/camera/camera_json.cpp
+)
+# mesh: triangle meshes and our readers of PLY, OBJ and OFF; content hashes of mesh files.
+target_sources(sketch PRIVATE
+  src/mesh/content_hash.cpp
+  src/mesh/mesh.cpp
+  src/mesh/obj_file.cpp
+  src/mesh/off_file.cpp
+  src/mesh/ply_file.cpp
+)
+# strokes: strokes into 3D curves: the scene, projection, resampling, smoothing, fitting, snapping.
+target_sources(sketch PRIVATE
+  src/strokes/bezier.cpp
+  src/strokes/curve.cpp
+  src/strokes/curve_fitting.cpp
+  src/strokes/drawn_stroke.cpp
+  src/strokes/projection.cpp
+  src/strokes/resample.cpp
+  src/strokes/scene.cpp
+  src/strokes/smoothing.cpp
+  src/strokes/snap_to_surface.cpp
+  src/strokes/stroke.cpp
+  src/strokes/stroke_csv.cpp
+)
+# document: the .sketch.json document, its atomic saves, and the exports.
+target_sources(sketch PRIVATE
+  src/document/atomic_file.cpp
+  src/document/csv_export.cpp
+  src/document/document_file.cpp
+  src/document/document_json.cpp
+  src/document/export_document.cpp
+  src/document/json_reading.cpp
+  src/document/markups_export.cpp
+  src/document/obj_export.cpp
+  src/document/preserved_json.cpp
+  src/document/vtp_export.cpp
 )
 add_library(sketch::sketch ALIAS sketch)
 target_include_directories(sketch PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Private headers that two concepts share are included by folder ("document/json_reading.h").
+target_include_directories(sketch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_features(sketch PUBLIC cxx_std_20)
 target_compile_options(sketch PRIVATE -Wall -Wextra -Wpedantic)
 # No fused multiply-add contraction: the watertight test relies on each product and difference
@@ -31,6 +74,10 @@ target_compile_options(sketch PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_options(sketch PRIVATE -ffp-contract=off)
 # Parallel BVH build.
 find_package(TBB REQUIRED)
+# nlohmann-json is header-only and used only inside the camera and document sources.
+# BUILD_INTERFACE: no public header includes it, so an installed libsketch does not need it.
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(sketch PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_link_libraries(sketch PRIVATE TBB::tbb)
 # SIMD level of the BVH traversal: sse4 (x86-64-v2, runs on any x86-64 CPU of the last decade)
 # or avx2 (x86-64-v3: AVX2/FMA; MeshBvh refuses to build on a CPU without it).
@@ -60,6 +107,7 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sketchConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/sketchConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sketch)
 
-# Parts of the core kept in their own folders add their sources to the same library.
+# tablet: HID descriptors, report decoding, .hid recordings, area mapping, pressure curves
+# and the device-independent session (no hidapi, no device I/O). Its own list, because the
+# fuzz targets (tests/fuzz) compile these sources again with -fsanitize=fuzzer.
 add_subdirectory(src/tablet)
-add_subdirectory(src/strokes)

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
-#include "sketch/mesh_bvh.h"
+#include "sketch/bvh/mesh_bvh.h"
 
 namespace sketch::bench {
 namespace {

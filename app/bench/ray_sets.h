@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "sketch/camera.h"
-#include "sketch/mesh.h"
-#include "sketch/ray.h"
+#include "sketch/camera/camera.h"
+#include "sketch/mesh/mesh.h"
+#include "sketch/geometry/ray.h"
 
 namespace sketch::bench {
 

@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "bench/engine_factories.h"
-#include "sketch/mesh_bvh.h"
-#include "sketch/stroke_caster.h"
+#include "sketch/bvh/mesh_bvh.h"
+#include "sketch/bvh/stroke_caster.h"
 
 namespace sketch::bench {
 namespace {

@@ -3,7 +3,7 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
-#include "sketch/exports.h"
+#include "sketch/document/exports.h"
 
 namespace sketch::cli {
 

@@ -6,7 +6,7 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/mesh_setup.h"
-#include "sketch/document.h"
+#include "sketch/document/document.h"
 
 namespace sketch::cli {
 

@@ -6,8 +6,8 @@
 
 #include "cli/arguments.h"
 #include "cli/commands.h"
-#include "sketch/document.h"
-#include "sketch/off_file.h"
+#include "sketch/document/document.h"
+#include "sketch/mesh/off_file.h"
 
 namespace {
 

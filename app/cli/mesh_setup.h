@@ -5,7 +5,7 @@
 #include <string>
 
 #include "common/mesh_loader.h"
-#include "sketch/mesh_bvh.h"
+#include "sketch/bvh/mesh_bvh.h"
 
 namespace sketch::cli {
 

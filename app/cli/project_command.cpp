@@ -14,16 +14,16 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/mesh_setup.h"
-#include "sketch/camera_json.h"
-#include "sketch/content_hash.h"
-#include "sketch/document.h"
-#include "sketch/exports.h"
-#include "sketch/stroke_csv.h"
+#include "sketch/camera/camera_json.h"
+#include "sketch/mesh/content_hash.h"
+#include "sketch/document/document.h"
+#include "sketch/document/exports.h"
+#include "sketch/strokes/stroke_csv.h"
 
 namespace sketch::cli {
 namespace {
 
-/// The stroke file (display coordinates; see sketch/stroke_csv.h), which must hold samples.
+/// The stroke file (display coordinates; see sketch/strokes/stroke_csv.h), which must hold samples.
 std::vector<PenSample> read_stroke(const std::string& path) {
   std::vector<PenSample> samples;
   try {

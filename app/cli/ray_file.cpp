@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "cli/arguments.h"
-#include "sketch/mesh.h"
+#include "sketch/mesh/mesh.h"
 
 namespace sketch::cli {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sketch/ray.h"
+#include "sketch/geometry/ray.h"
 
 namespace sketch::cli {
 

@@ -17,8 +17,8 @@
 #include <fstream>
 
 #include "common/vtk_mesh_adapter.h"
-#include "sketch/obj_file.h"
-#include "sketch/ply_file.h"
+#include "sketch/mesh/obj_file.h"
+#include "sketch/mesh/ply_file.h"
 
 namespace sketch::app {
 namespace {

@@ -5,8 +5,8 @@
 #include <string>
 
 #include "sketch/cancel.h"
-#include "sketch/mesh.h"
-#include "sketch/off_file.h"
+#include "sketch/mesh/mesh.h"
+#include "sketch/mesh/off_file.h"
 
 class vtkAlgorithm;
 

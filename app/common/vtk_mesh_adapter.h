@@ -4,7 +4,7 @@
 #include <vtkSmartPointer.h>
 
 #include "sketch/cancel.h"
-#include "sketch/mesh.h"
+#include "sketch/mesh/mesh.h"
 
 class vtkPolyData;
 

@@ -3,8 +3,8 @@
 // VTK camera into libsketch's camera contract.
 #pragma once
 
-#include "sketch/bbox.h"
-#include "sketch/camera.h"
+#include "sketch/geometry/bbox.h"
+#include "sketch/camera/camera.h"
 
 class vtkCamera;
 class vtkRenderer;

@@ -17,8 +17,8 @@
 #include "recovery_prompt.h"
 #include "scan_jobs.h"
 #include "session.h"
-#include "sketch/content_hash.h"
-#include "sketch/exports.h"
+#include "sketch/mesh/content_hash.h"
+#include "sketch/document/exports.h"
 
 namespace sketch::gui {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "sketch/curve.h"
+#include "sketch/strokes/curve.h"
 
 namespace sketch::gui {
 

@@ -13,10 +13,10 @@
 #include <cstddef>
 #include <vector>
 
-#include "sketch/camera.h"
-#include "sketch/pen_sample.h"
-#include "sketch/projection.h"
-#include "sketch/stroke.h"
+#include "sketch/camera/camera.h"
+#include "sketch/strokes/pen_sample.h"
+#include "sketch/strokes/projection.h"
+#include "sketch/strokes/stroke.h"
 
 namespace sketch::gui {
 

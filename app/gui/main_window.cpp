@@ -24,7 +24,7 @@
 #include "pressure_curve_dialog.h"
 #include "scan_jobs.h"
 #include "session.h"
-#include "sketch/curve.h"
+#include "sketch/strokes/curve.h"
 #include "stroke_tool.h"
 #include "strokes_panel.h"
 #include "tablet_input.h"

@@ -7,8 +7,8 @@
 
 #include <functional>
 
-#include "sketch/bbox.h"
-#include "sketch/plane.h"
+#include "sketch/geometry/bbox.h"
+#include "sketch/geometry/plane.h"
 
 class vtkImplicitPlaneWidget2;
 class vtkRenderWindowInteractor;

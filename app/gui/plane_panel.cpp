@@ -9,7 +9,7 @@
 
 #include "document_commands.h"
 #include "session.h"
-#include "sketch/curve.h"
+#include "sketch/strokes/curve.h"
 
 namespace sketch::gui {
 

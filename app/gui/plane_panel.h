@@ -9,9 +9,9 @@
 #include <functional>
 #include <optional>
 
-#include "sketch/camera.h"
-#include "sketch/plane.h"
-#include "sketch/surface_hit.h"
+#include "sketch/camera/camera.h"
+#include "sketch/geometry/plane.h"
+#include "sketch/strokes/surface_hit.h"
 
 class QComboBox;
 class QDoubleSpinBox;

@@ -14,7 +14,7 @@
 
 #include <algorithm>
 
-#include "sketch/document.h"
+#include "sketch/document/document.h"
 
 namespace sketch::gui {
 namespace {

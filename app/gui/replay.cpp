@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "main_window.h"
-#include "sketch/stroke_csv.h"
+#include "sketch/strokes/stroke_csv.h"
 #include "sketch_view.h"
 #include "stroke_tool.h"
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "sketch/pen_sample.h"
+#include "sketch/strokes/pen_sample.h"
 
 namespace sketch::gui {
 

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "sketch/cancel.h"
-#include "sketch/mesh.h"
-#include "sketch/mesh_bvh.h"
+#include "sketch/mesh/mesh.h"
+#include "sketch/bvh/mesh_bvh.h"
 
 class vtkPolyData;
 

@@ -8,11 +8,11 @@
 #include <array>
 #include <vector>
 
-#include "sketch/affine_transform.h"
-#include "sketch/bbox.h"
-#include "sketch/mesh.h"
-#include "sketch/plane.h"
-#include "sketch/vec.h"
+#include "sketch/geometry/affine_transform.h"
+#include "sketch/geometry/bbox.h"
+#include "sketch/mesh/mesh.h"
+#include "sketch/geometry/plane.h"
+#include "sketch/geometry/vec.h"
 
 class vtkActor;
 class vtkPolyData;

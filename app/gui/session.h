@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "scan_loading.h"
-#include "sketch/document.h"
-#include "sketch/scene.h"
-#include "sketch/stroke.h"
+#include "sketch/document/document.h"
+#include "sketch/strokes/scene.h"
+#include "sketch/strokes/stroke.h"
 
 namespace sketch::gui {
 

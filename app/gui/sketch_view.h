@@ -15,8 +15,8 @@
 #include <vector>
 
 #include "camera_controller.h"
-#include "sketch/camera.h"
-#include "sketch/pen_sample.h"
+#include "sketch/camera/camera.h"
+#include "sketch/strokes/pen_sample.h"
 #include "sketch/tablet/pressure_curve.h"
 
 class vtkRenderer;

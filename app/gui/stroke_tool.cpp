@@ -7,8 +7,8 @@
 #include "document_commands.h"
 #include "scene_actors.h"
 #include "session.h"
-#include "sketch/curve.h"
-#include "sketch/drawn_stroke.h"
+#include "sketch/strokes/curve.h"
+#include "sketch/strokes/drawn_stroke.h"
 #include "sketch_view.h"
 
 namespace sketch::gui {

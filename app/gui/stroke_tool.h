@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "live_preview.h"
-#include "sketch/camera.h"
-#include "sketch/pen_sample.h"
-#include "sketch/projection.h"
+#include "sketch/camera/camera.h"
+#include "sketch/strokes/pen_sample.h"
+#include "sketch/strokes/projection.h"
 
 namespace sketch::gui {
 

@@ -5,7 +5,7 @@
 // -> stroke_finished; the eraser end (or Erase mode) -> picked(erase); in range -> hovered.
 #pragma once
 
-#include "sketch/pen_sample.h"
+#include "sketch/strokes/pen_sample.h"
 #include "sketch/tablet/area_mapping.h"
 #include "sketch/tablet/pen_fields.h"
 #include "sketch/tablet/tablet_report.h"

@@ -21,10 +21,10 @@
 #include "replay.h"
 #include "scan_jobs.h"
 #include "session.h"
-#include "sketch/curve.h"
-#include "sketch/document.h"
-#include "sketch/mesh_bvh.h"
-#include "sketch/off_file.h"
+#include "sketch/strokes/curve.h"
+#include "sketch/document/document.h"
+#include "sketch/bvh/mesh_bvh.h"
+#include "sketch/mesh/off_file.h"
 #include "strokes_panel.h"
 
 using namespace sketch;

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "sketch/mesh_bvh.h"
+#include "sketch/bvh/mesh_bvh.h"
 
 namespace sketch::testing {
 

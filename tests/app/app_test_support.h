@@ -3,8 +3,8 @@
 
 #include <QString>
 
-#include "sketch/drawn_stroke.h"
-#include "sketch/mesh.h"
+#include "sketch/strokes/drawn_stroke.h"
+#include "sketch/mesh/mesh.h"
 
 namespace sketch::testing {
 

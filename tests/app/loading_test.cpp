@@ -25,7 +25,7 @@
 #include "main_window.h"
 #include "scan_jobs.h"
 #include "session.h"
-#include "sketch/document.h"
+#include "sketch/document/document.h"
 
 using namespace sketch;
 using namespace sketch::gui;

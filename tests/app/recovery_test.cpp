@@ -17,7 +17,7 @@
 #include <memory>
 
 #include "app_test_support.h"
-#include "sketch/document.h"
+#include "sketch/document/document.h"
 
 using namespace sketch;
 

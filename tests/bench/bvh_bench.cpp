@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "sketch/camera.h"
-#include "sketch/mesh_bvh.h"
-#include "sketch/off_file.h"
-#include "sketch/stroke_caster.h"
+#include "sketch/camera/camera.h"
+#include "sketch/bvh/mesh_bvh.h"
+#include "sketch/mesh/off_file.h"
+#include "sketch/bvh/stroke_caster.h"
 #include "test_meshes.h"
 
 namespace sketch {

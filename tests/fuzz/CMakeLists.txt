@@ -58,8 +58,8 @@ foreach(format ply obj off)
   else()
     set(source text_mesh_fuzz.cpp)
   endif()
-  add_executable(${target} ${source} ${CMAKE_SOURCE_DIR}/libsketch/src/${format}_file.cpp
-    ${CMAKE_SOURCE_DIR}/libsketch/src/mesh.cpp)
+  add_executable(${target} ${source} ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/${format}_file.cpp
+    ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/mesh.cpp)
   string(TOUPPER ${format} upper)
   target_compile_definitions(${target} PRIVATE SKETCH_FUZZ_${upper})
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "fuzz_common.h"
-#include "sketch/mesh.h"
+#include "sketch/mesh/mesh.h"
 
 /// Every triangle uses vertices the mesh has.
 inline void check_mesh(const sketch::TriangleMesh& mesh) {

@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "mesh_check.h"
-#include "sketch/ply_file.h"
+#include "sketch/mesh/ply_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

@@ -6,8 +6,8 @@
 #include <string>
 
 #include "mesh_check.h"
-#include "sketch/obj_file.h"
-#include "sketch/off_file.h"
+#include "sketch/mesh/obj_file.h"
+#include "sketch/mesh/off_file.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));

@@ -1,4 +1,4 @@
-#include "sketch/bbox.h"
+#include "sketch/geometry/bbox.h"
 
 #include <gtest/gtest.h>
 

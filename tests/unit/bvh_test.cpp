@@ -1,12 +1,12 @@
-#include "sketch/bvh.h"
+#include "sketch/bvh/bvh.h"
 
 #include <gtest/gtest.h>
 
 #include <random>
 #include <vector>
 
-#include "sketch/bvh_builder.h"
-#include "sketch/mesh_bvh.h"
+#include "sketch/bvh/bvh_builder.h"
+#include "sketch/bvh/mesh_bvh.h"
 #include "test_meshes.h"
 
 namespace sketch {

@@ -1,4 +1,4 @@
-#include "sketch/camera.h"
+#include "sketch/camera/camera.h"
 
 #include <gtest/gtest.h>
 

@@ -9,10 +9,10 @@
 
 #include "grid_mesh_files.h"
 #include "sketch/cancel.h"
-#include "sketch/mesh_bvh.h"
-#include "sketch/obj_file.h"
-#include "sketch/off_file.h"
-#include "sketch/ply_file.h"
+#include "sketch/bvh/mesh_bvh.h"
+#include "sketch/mesh/obj_file.h"
+#include "sketch/mesh/off_file.h"
+#include "sketch/mesh/ply_file.h"
 
 namespace sketch {
 namespace {

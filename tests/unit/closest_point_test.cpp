@@ -5,9 +5,9 @@
 #include <memory>
 #include <random>
 
-#include "sketch/closest_point.h"
-#include "sketch/mesh_bvh.h"
-#include "sketch/scene.h"
+#include "sketch/bvh/closest_point.h"
+#include "sketch/bvh/mesh_bvh.h"
+#include "sketch/strokes/scene.h"
 #include "test_meshes.h"
 
 namespace sketch {

@@ -1,4 +1,4 @@
-#include "sketch/mesh.h"
+#include "sketch/mesh/mesh.h"
 
 #include <gtest/gtest.h>
 

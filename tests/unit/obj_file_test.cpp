@@ -1,4 +1,4 @@
-#include "sketch/obj_file.h"
+#include "sketch/mesh/obj_file.h"
 
 #include <gtest/gtest.h>
 

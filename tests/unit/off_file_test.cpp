@@ -1,4 +1,4 @@
-#include "sketch/off_file.h"
+#include "sketch/mesh/off_file.h"
 
 #include <gtest/gtest.h>
 

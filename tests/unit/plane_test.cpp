@@ -1,4 +1,4 @@
-#include "sketch/plane.h"
+#include "sketch/geometry/plane.h"
 
 #include <gtest/gtest.h>
 

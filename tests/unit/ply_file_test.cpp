@@ -1,4 +1,4 @@
-#include "sketch/ply_file.h"
+#include "sketch/mesh/ply_file.h"
 
 #include <gtest/gtest.h>
 

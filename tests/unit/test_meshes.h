@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "sketch/mesh.h"
+#include "sketch/mesh/mesh.h"
 
 namespace sketch::testing {
 

@@ -1,4 +1,4 @@
-#include "sketch/triangle.h"
+#include "sketch/geometry/triangle.h"
 
 #include <gtest/gtest.h>
 

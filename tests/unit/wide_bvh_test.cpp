@@ -13,11 +13,11 @@
 #include <utility>
 #include <vector>
 
-#include "sketch/bvh.h"
-#include "sketch/mesh_bvh.h"
-#include "sketch/stroke_caster.h"
-#include "sketch/triangle.h"
-#include "sketch/wide_bvh.h"
+#include "sketch/bvh/bvh.h"
+#include "sketch/bvh/mesh_bvh.h"
+#include "sketch/bvh/stroke_caster.h"
+#include "sketch/geometry/triangle.h"
+#include "sketch/bvh/wide_bvh.h"
 #include "test_meshes.h"
 
 namespace sketch {

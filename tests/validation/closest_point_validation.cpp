@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "sketch/mesh_bvh.h"
-#include "sketch/off_file.h"
+#include "sketch/bvh/mesh_bvh.h"
+#include "sketch/mesh/off_file.h"
 
 namespace sketch {
 namespace {

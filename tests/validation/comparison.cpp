@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "sketch/triangle.h"
+#include "sketch/geometry/triangle.h"
 
 namespace sketch::validation {
 namespace {

@@ -42,7 +42,7 @@
 
 #include "exact_reference.h"
 #include "ray_sets.h"
-#include "sketch/mesh_bvh.h"
+#include "sketch/bvh/mesh_bvh.h"
 
 namespace sketch::validation {
 

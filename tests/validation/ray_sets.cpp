@@ -7,7 +7,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "sketch/camera.h"
+#include "sketch/camera/camera.h"
 
 namespace sketch::validation {
 namespace {

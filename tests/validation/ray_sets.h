@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "sketch/mesh.h"
-#include "sketch/ray.h"
+#include "sketch/mesh/mesh.h"
+#include "sketch/geometry/ray.h"
 
 namespace sketch::validation {
 

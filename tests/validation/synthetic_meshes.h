@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "sketch/mesh.h"
+#include "sketch/mesh/mesh.h"
 
 namespace sketch::validation {
 

@@ -12,9 +12,9 @@
 #include "comparison.h"
 #include "exact_reference.h"
 #include "ray_sets.h"
-#include "sketch/mesh_bvh.h"
-#include "sketch/off_file.h"
-#include "sketch/triangle.h"
+#include "sketch/bvh/mesh_bvh.h"
+#include "sketch/mesh/off_file.h"
+#include "sketch/geometry/triangle.h"
 #include "synthetic_meshes.h"
 
 namespace sketch::validation {

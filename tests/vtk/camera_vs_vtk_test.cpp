@@ -15,8 +15,8 @@
 #include <random>
 
 #include "common/vtk_mesh_adapter.h"
-#include "sketch/camera.h"
-#include "sketch/mesh_bvh.h"
+#include "sketch/camera/camera.h"
+#include "sketch/bvh/mesh_bvh.h"
 
 namespace sketch {
 namespace {

@@ -31,7 +31,7 @@
 #include <string>
 
 #include "common/vtk_mesh_adapter.h"
-#include "sketch/obj_file.h"
+#include "sketch/mesh/obj_file.h"
 
 namespace sketch {
 namespace {

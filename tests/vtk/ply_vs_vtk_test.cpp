@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "common/vtk_mesh_adapter.h"
-#include "sketch/ply_file.h"
+#include "sketch/mesh/ply_file.h"
 
 namespace sketch {
 namespace {

@@ -14,7 +14,7 @@
 #include "../unit/grid_mesh_files.h"
 #include "common/mesh_loader.h"
 #include "common/vtk_mesh_adapter.h"
-#include "sketch/ply_file.h"
+#include "sketch/mesh/ply_file.h"
 
 namespace sketch {
 namespace {

@@ -1,4 +1,4 @@
-#include "sketch/bezier.h"
+#include "sketch/strokes/bezier.h"
 
 #include <algorithm>
 #include <cmath>

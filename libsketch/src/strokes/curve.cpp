@@ -1,11 +1,11 @@
-#include "sketch/curve.h"
+#include "sketch/strokes/curve.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "sketch/resample.h"
-#include "sketch/smoothing.h"
+#include "sketch/strokes/resample.h"
+#include "sketch/strokes/smoothing.h"
 
 namespace sketch {
 

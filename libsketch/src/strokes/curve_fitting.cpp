@@ -2,7 +2,7 @@
 // chord-length parameters; least-squares placement of the two inner control points along
 // fixed end tangents; Newton-Raphson reparameterisation while the error is close; otherwise a
 // split at the worst point with a shared tangent there, and recursion on both halves.
-#include "sketch/curve_fitting.h"
+#include "sketch/strokes/curve_fitting.h"
 
 #include <algorithm>
 #include <cmath>

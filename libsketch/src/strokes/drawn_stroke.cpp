@@ -1,4 +1,4 @@
-#include "sketch/drawn_stroke.h"
+#include "sketch/strokes/drawn_stroke.h"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "sketch/projection.h"
+#include "sketch/strokes/projection.h"
 
 #include <algorithm>
 #include <cmath>

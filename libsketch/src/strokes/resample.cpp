@@ -1,4 +1,4 @@
-#include "sketch/resample.h"
+#include "sketch/strokes/resample.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sketch/scene.h"
+#include "sketch/strokes/scene.h"
 
 #include <algorithm>
 #include <cmath>

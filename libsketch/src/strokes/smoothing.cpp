@@ -1,4 +1,4 @@
-#include "sketch/smoothing.h"
+#include "sketch/strokes/smoothing.h"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "sketch/scene.h"
+#include "sketch/strokes/scene.h"
 
 namespace sketch {
 

@@ -1,4 +1,4 @@
-#include "sketch/stroke.h"
+#include "sketch/strokes/stroke.h"
 
 #include <stdexcept>
 

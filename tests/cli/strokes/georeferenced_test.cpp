@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "cli_runner.h"
-#include "sketch/off_file.h"
+#include "sketch/mesh/off_file.h"
 
 namespace sketch::testing {
 namespace {

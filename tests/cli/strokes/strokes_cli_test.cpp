@@ -10,7 +10,7 @@
 
 #include "../../unit/strokes/curve_reference.h"
 #include "cli_runner.h"
-#include "sketch/document.h"
+#include "sketch/document/document.h"
 
 namespace sketch::testing {
 namespace {

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "../../unit/strokes/curve_reference.h"
-#include "sketch/exports.h"
+#include "sketch/document/exports.h"
 
 namespace sketch {
 namespace {

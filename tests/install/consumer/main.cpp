@@ -1,7 +1,7 @@
 // Casts a camera ray at a two-triangle square through the installed library; exits 0 when the
 // hit is where geometry says.
-#include <sketch/camera.h>
-#include <sketch/mesh_bvh.h>
+#include <sketch/camera/camera.h>
+#include <sketch/bvh/mesh_bvh.h>
 
 #include <cmath>
 #include <cstdio>

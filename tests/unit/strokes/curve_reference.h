@@ -10,8 +10,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "sketch/curve.h"
-#include "sketch/vec.h"
+#include "sketch/strokes/curve.h"
+#include "sketch/geometry/vec.h"
 
 namespace sketch::testing {
 

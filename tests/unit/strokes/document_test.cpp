@@ -6,9 +6,9 @@
 #include <sstream>
 
 #include "schema_check.h"
-#include "sketch/content_hash.h"
-#include "sketch/document.h"
-#include "sketch/off_file.h"
+#include "sketch/mesh/content_hash.h"
+#include "sketch/document/document.h"
+#include "sketch/mesh/off_file.h"
 #include "strokes_test_support.h"
 
 namespace sketch {

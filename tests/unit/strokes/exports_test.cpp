@@ -8,7 +8,7 @@
 
 #include "curve_reference.h"
 #include "schema_check.h"
-#include "sketch/exports.h"
+#include "sketch/document/exports.h"
 #include "strokes_test_support.h"
 
 namespace sketch {

@@ -5,11 +5,11 @@
 #include <numbers>
 #include <random>
 
-#include "sketch/bezier.h"
-#include "sketch/curve.h"
-#include "sketch/curve_fitting.h"
-#include "sketch/resample.h"
-#include "sketch/smoothing.h"
+#include "sketch/strokes/bezier.h"
+#include "sketch/strokes/curve.h"
+#include "sketch/strokes/curve_fitting.h"
+#include "sketch/strokes/resample.h"
+#include "sketch/strokes/smoothing.h"
 #include "strokes_test_support.h"
 
 namespace sketch {

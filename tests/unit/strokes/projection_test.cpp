@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sketch/projection.h"
+#include "sketch/strokes/projection.h"
 #include "strokes_test_support.h"
 
 namespace sketch {

@@ -4,9 +4,9 @@
 #include <sstream>
 #include <string>
 
-#include "sketch/document.h"
-#include "sketch/stroke.h"
-#include "sketch/stroke_csv.h"
+#include "sketch/document/document.h"
+#include "sketch/strokes/stroke.h"
+#include "sketch/strokes/stroke_csv.h"
 #include "strokes_test_support.h"
 
 namespace sketch {

@@ -6,8 +6,8 @@
 #include <random>
 #include <vector>
 
-#include "sketch/affine_transform.h"
-#include "sketch/scene.h"
+#include "sketch/geometry/affine_transform.h"
+#include "sketch/strokes/scene.h"
 #include "strokes_test_support.h"
 
 namespace sketch {

@@ -7,7 +7,7 @@
 #include <random>
 #include <sstream>
 
-#include "sketch/curve_fitting.h"
+#include "sketch/strokes/curve_fitting.h"
 
 namespace sketch::testing {
 

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "sketch/camera.h"
-#include "sketch/curve_fitting.h"
-#include "sketch/mesh.h"
-#include "sketch/stroke.h"
-#include "sketch/vec.h"
+#include "sketch/camera/camera.h"
+#include "sketch/strokes/curve_fitting.h"
+#include "sketch/mesh/mesh.h"
+#include "sketch/strokes/stroke.h"
+#include "sketch/geometry/vec.h"
 
 namespace sketch::testing {
 

@@ -2,7 +2,7 @@
 // display (DESIGN.md camera contract: pixels, origin bottom-left, y up).
 #pragma once
 
-#include "sketch/pen_sample.h"
+#include "sketch/strokes/pen_sample.h"
 #include "sketch/tablet/pen_fields.h"
 #include "sketch/tablet/pressure_curve.h"
 #include "sketch/tablet/tablet_report.h"

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "sketch/curve.h"
-#include "sketch/mesh.h"
-#include "sketch/pen_sample.h"
-#include "sketch/projection.h"
+#include "sketch/strokes/curve.h"
+#include "sketch/mesh/mesh.h"
+#include "sketch/strokes/pen_sample.h"
+#include "sketch/strokes/projection.h"
 
 class vtkDataObject;
 class vtkDataSet;

@@ -13,9 +13,9 @@
 #include <exception>
 #include <memory>
 
-#include "sketch/curve.h"
-#include "sketch/curve_fitting.h"
-#include "sketch/scene.h"
+#include "sketch/strokes/curve.h"
+#include "sketch/strokes/curve_fitting.h"
+#include "sketch/strokes/scene.h"
 #include "sketch_parallel.h"
 #include "sketch_vtk_adapter.h"
 

@@ -20,7 +20,7 @@
 #include <exception>
 #include <fstream>
 
-#include "sketch/document.h"
+#include "sketch/document/document.h"
 #include "sketch_vtk_adapter.h"
 
 vtkStandardNewMacro(vtkSketchDocumentReader);

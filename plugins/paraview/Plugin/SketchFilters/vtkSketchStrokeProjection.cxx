@@ -16,10 +16,10 @@
 #include <optional>
 #include <vector>
 
-#include "sketch/camera_json.h"
-#include "sketch/drawn_stroke.h"
-#include "sketch/scene.h"
-#include "sketch/stroke_csv.h"
+#include "sketch/camera/camera_json.h"
+#include "sketch/strokes/drawn_stroke.h"
+#include "sketch/strokes/scene.h"
+#include "sketch/strokes/stroke_csv.h"
 #include "sketch_parallel.h"
 #include "sketch_vtk_adapter.h"
 
