@@ -27,6 +27,7 @@ if(SKETCH_SANITIZE)
 endif()
 
 add_subdirectory(libsketch)
+add_subdirectory(tools/ray_sets)  # rays shared by the bench, micro-benchmarks and validation
 if(SKETCH_BUILD_APP)
   add_subdirectory(app)
 endif()

@@ -5,10 +5,9 @@ add_library(sketch_bench STATIC
   bench_mesh.cpp
   bench_results.cpp
   engine_registry.cpp
-  ray_sets.cpp
   sketch_engine.cpp
 )
-target_link_libraries(sketch_bench PUBLIC sketch_vtk)
+target_link_libraries(sketch_bench PUBLIC sketch_vtk sketch_ray_sets)
 target_compile_options(sketch_bench PRIVATE -Wall -Wextra)
 
 find_package(embree 3 QUIET)

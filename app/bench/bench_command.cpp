@@ -15,11 +15,11 @@
 
 #include "bench/bench_results.h"
 #include "bench/engine.h"
-#include "bench/ray_sets.h"
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/mesh_setup.h"
 #include "cli/ray_file.h"
+#include "ray_sets/ray_set.h"
 
 namespace sketch::bench {
 namespace {
@@ -94,17 +94,15 @@ void cast_parallel(const Engine& engine, std::span<const Ray> rays, std::span<Ca
 }
 
 /// Median time to project one stroke end to end: display points -> rays -> hits.
-double stroke_ms(const Engine& engine, const std::vector<Stroke>& strokes) {
+double stroke_ms(const Engine& engine, const std::vector<rays::ScreenStroke>& strokes) {
   std::vector<double> times;
-  std::vector<Ray> rays;
-  std::vector<CastResult> out(kStrokeSamples);
-  for (const Stroke& s : strokes) {
+  std::vector<Ray> stroke_rays;
+  std::vector<CastResult> out(rays::kStrokeSamples);
+  for (const rays::ScreenStroke& s : strokes) {
     const auto start = Clock::now();
-    rays.clear();
-    const CameraRays camera(s.camera);
-    for (const auto& p : s.points)
-      rays.push_back(camera.ray(p[0], p[1]).to_float());
-    engine.cast(rays, std::span(out).first(rays.size()));
+    stroke_rays.clear();
+    rays::append_rays(s, stroke_rays);
+    engine.cast(stroke_rays, std::span(out).first(stroke_rays.size()));
     times.push_back(ms_since(start));
   }
   return median(times);
@@ -152,23 +150,23 @@ int run_bench(const std::vector<std::string>& argv) {
 
   const app::LoadedMesh loaded = load_mesh_reporting(mesh_path);
   const TriangleMesh& mesh = loaded.mesh;
-  RaySet set;
+  rays::RaySet set;
   if (const auto path = args.value("rays")) {
     report.kind = "file";
     for (const RayD& r : read_rays_file(*path))
       set.rays.push_back(r.to_float());
   } else {
-    RayKind kind;
-    try {
-      kind = parse_ray_kind(args.value("kind").value_or("stroke"));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-    report.kind = ray_kind_name(kind);
+    const std::string name = args.value("kind").value_or("stroke");
+    const auto kind = rays::parse_ray_kind(name);
+    if (!kind || (*kind != rays::RayKind::stroke && *kind != rays::RayKind::mixed &&
+                  *kind != rays::RayKind::random))
+      throw UsageError("--kind must be stroke, mixed or random, not '" + name + "'");
+    report.kind = rays::ray_kind_name(*kind);
     const int count = positive_int_option(args, "count", 100000);
-    set = make_ray_set(kind, mesh, static_cast<std::size_t>(count));
+    set = rays::make_ray_set(*kind, mesh, static_cast<std::size_t>(count));
   }
-  const std::vector<Ray> edge_rays = make_edge_rays(mesh, static_cast<std::size_t>(edge_count));
+  const std::vector<Ray> edge_rays =
+      rays::facing_edge_rays(mesh, static_cast<std::size_t>(edge_count)).rays;
 
   report.mesh = mesh_path;
   report.triangles = mesh.triangle_count();

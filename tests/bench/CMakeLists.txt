@@ -6,7 +6,7 @@ if(NOT benchmark_FOUND)
   return()
 endif()
 add_executable(sketch_micro_bench bvh_bench.cpp)
-target_link_libraries(sketch_micro_bench PRIVATE sketch::sketch benchmark::benchmark)
+target_link_libraries(sketch_micro_bench PRIVATE sketch::sketch sketch_ray_sets benchmark::benchmark)
 target_include_directories(sketch_micro_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)
 target_compile_definitions(sketch_micro_bench PRIVATE
   SKETCH_CGAL_MESH_DIR="${SKETCH_CGAL_MESH_DIR}")

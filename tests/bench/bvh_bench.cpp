@@ -1,21 +1,18 @@
 // Micro-benchmarks: BVH build (serial and parallel) and closest-hit traversal (one by one, as
-// an interleaved stream, with the stroke hint, any-hit) on CGAL's bunny00 and on a 1M-triangle
-// sphere. The side-by-side
+// an interleaved stream, with the stroke hint, any-hit) of 20 strokes of `sketch3d-cli bench`
+// (tools/ray_sets) on CGAL's bunny00 and on a 1M-triangle sphere. The side-by-side
 // comparison with other engines is `sketch3d-cli bench` (docs/performance.md).
 #include <benchmark/benchmark.h>
 
-#include <cmath>
 #include <memory>
-#include <numbers>
 #include <optional>
-#include <random>
 #include <string>
 #include <vector>
 
-#include "sketch/camera/camera.h"
+#include "ray_sets/ray_set.h"
 #include "sketch/bvh/mesh_bvh.h"
-#include "sketch/mesh/off_file.h"
 #include "sketch/bvh/stroke_caster.h"
+#include "sketch/mesh/off_file.h"
 #include "test_meshes.h"
 
 namespace sketch {
@@ -30,30 +27,6 @@ const TriangleMesh& mesh_named(int which) {
 
 const char* mesh_label(int which) {
   return which == 0 ? "bunny00" : "sphere1M";
-}
-
-/// A stroke: 1000 samples of a smooth screen curve, from one camera looking at the mesh.
-std::vector<Ray> stroke_rays(const TriangleMesh& mesh, int strokes) {
-  const BBox b = mesh.bounds();
-  const Vec3d c(b.center());
-  const double r = 0.5 * length(Vec3d(b.diagonal()));
-  std::vector<Ray> rays;
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (int s = 0; s < strokes; ++s) {
-    Camera cam;
-    const double phi = 2 * std::numbers::pi * u(rng);
-    cam.position = c + Vec3d{std::cos(phi), std::sin(phi), 0.3} * (3.5 * r);
-    cam.focal_point = c;
-    cam.view_up = {0, 0, 1};
-    cam.viewport_width = cam.viewport_height = 1000;
-    for (int i = 0; i < 1000; ++i) {
-      const double t = i / 1000.0;
-      rays.push_back(
-          cam.ray(500 + 150 * std::sin(6.0 * t + s), 500 + 150 * std::cos(4.0 * t)).to_float());
-    }
-  }
-  return rays;
 }
 
 void BM_BuildSah(benchmark::State& state) {
@@ -81,7 +54,7 @@ const Scene& scene(int which) {
   Scene& s = scenes[which];
   if (!s.bvh) {
     s.bvh = std::make_unique<MeshBvh>(mesh_named(which));
-    s.rays = stroke_rays(mesh_named(which), 20);
+    s.rays = rays::stroke_rays(*s.bvh, 20 * rays::kStrokeSamples).rays;  // the bench's strokes
   }
   return s;
 }

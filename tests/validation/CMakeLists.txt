@@ -17,12 +17,13 @@ endforeach()
 add_executable(sketch_validation_tests
   closest_point_validation.cpp  # CGAL AABB tree closest_point
   comparison.cpp
-  exact_reference.cpp  # the only file that includes CGAL
-  ray_sets.cpp
+  exact_reference.cpp  # CGAL's AABB tree and exact predicates
+  ray_sets_test.cpp  # the shared ray sets (tools/ray_sets), checked with exact rationals
   synthetic_meshes.cpp
   validation_test.cpp
 )
-target_link_libraries(sketch_validation_tests PRIVATE sketch::sketch CGAL::CGAL GTest::gtest_main)
+target_link_libraries(sketch_validation_tests PRIVATE sketch::sketch sketch_ray_sets CGAL::CGAL
+  GTest::gtest_main)
 target_compile_definitions(sketch_validation_tests PRIVATE
   SKETCH_VALIDATION_MESH_DIR="${SKETCH_CGAL_MESH_DIR}")
 target_compile_options(sketch_validation_tests PRIVATE -Wall -Wextra)

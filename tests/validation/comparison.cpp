@@ -21,7 +21,7 @@ double ms_since(Clock::time_point start) {
 constexpr std::size_t kMaxReproducers = 5;
 
 void note(std::vector<std::string>& out, const std::string& what, const Ray& ray) {
-  if (out.size() < kMaxReproducers) out.push_back(what + ": " + hex(ray));
+  if (out.size() < kMaxReproducers) out.push_back(what + ": " + rays::hex(ray));
 }
 
 double rel_diff(double a, double b) {
@@ -320,7 +320,7 @@ void print_figures(const Figures& f) {
   std::printf(
       "%-20s %-6s %-6s %7zu %7zu %9.5f %5zu %5zu %5zu %5zu %5zu %5zu %5zu %5zu %5zu "
       "%5zu %8.1e %8.1e %6zu %7.1f %7.1f %6zu %5zu\n",
-      f.mesh.c_str(), f.builder.c_str(), to_string(f.kind), f.rays, f.sketch_hits,
+      f.mesh.c_str(), f.builder.c_str(), rays::ray_kind_name(f.kind), f.rays, f.sketch_hits,
       f.agreement_percent(), f.false_misses, f.false_hits, f.grazing, f.tjunction, f.wrong_triangle,
       f.nearer_missed, f.nearer_grazing, f.t_errors, f.ties, f.cgal_wrong, f.max_rel_dt,
       f.max_rel_dt_all, f.exact_through, f.sketch_ms, f.cgal_ms, f.crossing,

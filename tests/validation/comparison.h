@@ -41,10 +41,13 @@
 #include <vector>
 
 #include "exact_reference.h"
-#include "ray_sets.h"
+#include "ray_sets/ray_set.h"
 #include "sketch/bvh/mesh_bvh.h"
 
 namespace sketch::validation {
+
+using rays::RayKind;
+using rays::RaySet;
 
 inline constexpr double kTTolerance = 1e-5;
 /// Below this |cos| between ray and triangle normal (3 degrees off the plane), a hit is shallow.

@@ -9,8 +9,8 @@
 #include <optional>
 #include <vector>
 
-#include "sketch/mesh/mesh.h"
 #include "sketch/geometry/ray.h"
+#include "sketch/mesh/mesh.h"
 
 namespace sketch::validation {
 

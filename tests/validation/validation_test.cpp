@@ -11,10 +11,10 @@
 
 #include "comparison.h"
 #include "exact_reference.h"
-#include "ray_sets.h"
+#include "ray_sets/ray_set.h"
 #include "sketch/bvh/mesh_bvh.h"
-#include "sketch/mesh/off_file.h"
 #include "sketch/geometry/triangle.h"
+#include "sketch/mesh/off_file.h"
 #include "synthetic_meshes.h"
 
 namespace sketch::validation {
@@ -41,7 +41,7 @@ const char* builder_name(BvhBuilder b) {
 void describe(const NamedMesh& m, const ExactReference& ref) {
   const MeshReport report = validate_mesh(m.mesh);
   std::printf("%s: %zu triangles, %zu usable, %zu shared edges%s%s\n", m.name.c_str(),
-              m.mesh.triangle_count(), ref.usable_triangles(), shared_edges(m.mesh).size(),
+              m.mesh.triangle_count(), ref.usable_triangles(), rays::shared_edges(m.mesh).size(),
               report.warning().empty() ? "" : "; ", report.warning().c_str());
 }
 
@@ -65,7 +65,7 @@ constexpr double kMaxTouchingDisagreement = 0.5;
 /// Asserts the requirements on one row of figures. `skipped_triangles`: the mesh has degenerate
 /// triangles that are left out (sketch never hits them).
 void check(const Figures& f, bool skipped_triangles) {
-  SCOPED_TRACE(f.mesh + " " + f.builder + " " + to_string(f.kind));
+  SCOPED_TRACE(f.mesh + " " + f.builder + " " + rays::ray_kind_name(f.kind));
   EXPECT_EQ(f.wrong_triangle, 0u) << "sketch reported a triangle the ray does not meet";
   EXPECT_EQ(f.nearer_missed, 0u) << "sketch missed a nearer hit that CGAL found";
   EXPECT_EQ(f.t_errors, 0u) << "t differs from CGAL's on the same triangle";
@@ -74,7 +74,7 @@ void check(const Figures& f, bool skipped_triangles) {
   // hit/miss agreement on the others. A robust false miss or false hit is a bug on any ray.
   EXPECT_EQ(f.false_misses, 0u) << "the ray really hits (robustly) but sketch misses";
   EXPECT_EQ(f.false_hits, 0u) << "the ray really misses (robustly) but sketch hits";
-  if (f.kind == RayKind::random || f.kind == RayKind::stroke) {
+  if (f.kind != RayKind::edge && f.kind != RayKind::vertex) {
     EXPECT_GE(f.agreement_percent(), 99.99) << "hit/miss agreement with exact predicates";
   } else {
     EXPECT_EQ(f.crossing_disagreements, 0u)
@@ -98,11 +98,11 @@ Figures validate_mesh_rays(const NamedMesh& m, const std::vector<BvhBuilder>& bu
                            const Budget& budget, std::uint64_t seed) {
   const ExactReference ref(m.mesh);
   describe(m, ref);
-  const auto edges = shared_edges(m.mesh);
-  const std::vector<RaySet> sets = {random_rays(m.mesh, budget.random, seed + 1),
-                                    stroke_rays(m.mesh, budget.stroke, seed + 2),
-                                    edge_rays(m.mesh, edges, budget.edge, seed + 3),
-                                    vertex_rays(m.mesh, budget.vertex, seed + 4)};
+  const auto edges = rays::shared_edges(m.mesh);
+  const std::vector<RaySet> sets = {rays::random_rays(m.mesh, budget.random, seed + 1),
+                                    rays::stroke_rays(m.mesh, budget.stroke, seed + 2),
+                                    rays::edge_rays(m.mesh, edges, budget.edge, seed + 3),
+                                    rays::vertex_rays(m.mesh, budget.vertex, seed + 4)};
   Figures total;
   for (BvhBuilder b : builders) {
     MeshBvh::Options options;
@@ -210,11 +210,11 @@ TEST(Validation, BvhMatchesBruteForce) {
     // Brute force is O(triangles) per ray: about 4e8 triangle tests in all.
     const std::size_t per_kind = std::clamp<std::size_t>(
         6'000'000 / std::max<std::size_t>(m.mesh.triangle_count(), 1), 200, 5000);
-    const auto edges = shared_edges(m.mesh);
+    const auto edges = rays::shared_edges(m.mesh);
     // All sets get 5000 rays for the hinted check; brute force takes the first per_kind.
     const std::vector<RaySet> sets = {
-        random_rays(m.mesh, 5000, 501), stroke_rays(m.mesh, 5000, 502),
-        edge_rays(m.mesh, edges, 5000, 503), vertex_rays(m.mesh, 5000, 504)};
+        rays::random_rays(m.mesh, 5000, 501), rays::stroke_rays(m.mesh, 5000, 502),
+        rays::edge_rays(m.mesh, edges, 5000, 503), rays::vertex_rays(m.mesh, 5000, 504)};
     for (BvhBuilder b : {BvhBuilder::sah, BvhBuilder::median}) {
       MeshBvh::Options options;
       options.builder = b;
@@ -222,14 +222,14 @@ TEST(Validation, BvhMatchesBruteForce) {
       for (const RaySet& set : sets) {
         const BruteForceFigures f = compare_brute_force(bvh, set, per_kind);
         std::printf("%-22s %-6s %-6s %8zu %8zu %6zu %8.1f %8zu %6zu\n", m.name.c_str(),
-                    builder_name(b), to_string(set.kind), f.rays, f.hits, f.mismatches, f.ms,
-                    f.hinted_rays, f.hinted_mismatches);
+                    builder_name(b), rays::ray_kind_name(set.kind), f.rays, f.hits, f.mismatches,
+                    f.ms, f.hinted_rays, f.hinted_mismatches);
         for (const auto& r : f.reproducers)
           std::printf("    reproducer: %s\n", r.c_str());
         EXPECT_EQ(f.mismatches, 0u)
-            << m.name << " " << builder_name(b) << " " << to_string(set.kind);
+            << m.name << " " << builder_name(b) << " " << rays::ray_kind_name(set.kind);
         EXPECT_EQ(f.hinted_mismatches, 0u)
-            << m.name << " " << builder_name(b) << " " << to_string(set.kind);
+            << m.name << " " << builder_name(b) << " " << rays::ray_kind_name(set.kind);
         all_rays += f.rays;
         all_hinted += f.hinted_rays;
       }
@@ -252,7 +252,7 @@ TEST(Validation, CramerLeaksOnSharedEdgesWatertightDoesNot) {
   std::size_t all_rays = 0;
   for (const NamedMesh& m : meshes) {
     const ExactReference ref(m.mesh);
-    const RaySet set = edge_rays(m.mesh, shared_edges(m.mesh), 30000, 600);
+    const RaySet set = rays::edge_rays(m.mesh, rays::shared_edges(m.mesh), 30000, 600);
     const LeakFigures f = count_leaks(m.mesh, ref, set);
     std::printf("%-22s %8zu %8zu %8zu %8zu %8zu\n", m.name.c_str(), set.rays.size(),
                 set.exact_through, f.crossing_rays, f.cramer_leaks, f.watertight_leaks);
@@ -299,8 +299,8 @@ TEST(Validation, RulesCatchTheLeakyCramerEngine) {
   for (const NamedMesh& m : meshes) {
     const ExactReference ref(m.mesh);
     const auto engine = [&m](const Ray& r) { return cramer_closest_hit(m.mesh, r); };
-    for (const RaySet& set :
-         {edge_rays(m.mesh, shared_edges(m.mesh), 5000, 700), vertex_rays(m.mesh, 5000, 701)}) {
+    for (const RaySet& set : {rays::edge_rays(m.mesh, rays::shared_edges(m.mesh), 5000, 700),
+                              rays::vertex_rays(m.mesh, 5000, 701)}) {
       const Figures f = compare(m.name, "cramer", m.mesh, engine, ref, set);
       print_figures(f);
       total += f;
