@@ -16,6 +16,7 @@ else()
     "(the tests use CGAL's mesh collection), or set SKETCH_CGAL_DATA_ARCHIVE")
 endif()
 
+add_subdirectory(support)
 add_subdirectory(unit)
 if(SKETCH_BUILD_APP)
   add_subdirectory(app)

@@ -19,7 +19,7 @@
 #include "sketch/tablet/hid_recording.h"
 #include "sketch/tablet/pen_fields.h"
 #include "sketch/tablet/recording_header.h"
-#include "sketch/tablet/report_decoder.h"
+#include "sketch/tablet/recording_player.h"
 
 namespace sketch::cli {
 
@@ -120,13 +120,14 @@ int run_replay(std::vector<std::string> argv) {
   } catch (const HidRecordingError& e) {
     throw UsageError(e.what());
   }
-  PenFieldMap map;
+  const std::size_t descriptor_line = rec.descriptor_line, events = rec.events.size();
+  std::optional<RecordingPlayer> player;
   try {
-    map = build_pen_field_map(parse_report_descriptor(rec.descriptor));
+    player.emplace(std::move(rec), RecordingPlayer::BadReports::fail);
   } catch (const TabletError& e) {
-    throw file_error(path, rec.descriptor_line, e.what());
+    throw file_error(path, descriptor_line, e.what());
   }
-  const ReportDecoder decoder(map);
+  const PenFieldMap& map = player->map();
   std::map<std::uint8_t, AreaMapping> mappings;
   if (viewport) {
     settings.target = {0, 0, viewport->first, viewport->second};
@@ -150,19 +151,16 @@ int run_replay(std::vector<std::string> argv) {
   }
   *out << "time,u,v,pressure,tilt_x,tilt_y,in_range,tip,eraser,barrel" << (viewport ? ",x,y" : "")
        << '\n';
-  std::size_t rows = 0, skipped = 0;
+  std::size_t rows = 0;
   char line[320];
-  for (const HidEvent& e : rec.events) {
+  while (!player->done()) {
     std::optional<TabletReport> r;
     try {
-      r = decoder.decode(e.data, e.seconds());
+      r = player->play_next();
     } catch (const HidReportError& err) {
-      throw file_error(path, e.line, err.what());
+      throw file_error(path, player->recording().events[player->played() - 1].line, err.what());
     }
-    if (!r) {
-      ++skipped;
-      continue;
-    }
+    if (!r) continue;
     int n = std::snprintf(line, sizeof line, "%.6f,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%d,%d", r->time,
                           r->u, r->v, curve(r->pressure), r->tilt_x, r->tilt_y, int(r->in_range),
                           int(r->tip), int(r->eraser), int(r->barrel));
@@ -177,7 +175,7 @@ int run_replay(std::vector<std::string> argv) {
   out->flush();
   if (!*out) throw UsageError("writing the samples failed");
   std::fprintf(stderr, "hid replay: %s: %zu events, %zu pen/touch rows, %zu other reports\n",
-               path.c_str(), rec.events.size(), rows, skipped);
+               path.c_str(), events, rows, player->other_reports());
   return 0;
 }
 

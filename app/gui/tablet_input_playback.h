@@ -1,6 +1,7 @@
-// Playing a .hid recording into the view as if drawn: a QTimer on the UI thread delivers each
-// decoded report when its recorded timestamp comes (real time), or as fast as possible (in
-// time slices, so the window stays responsive) for tests and quick demos.
+// Playing a .hid recording into the view as if drawn: a QTimer on the UI thread paces libsketch's
+// RecordingPlayer, delivering each decoded report when its recorded timestamp comes (real
+// time), or as fast as possible (in time slices, so the window stays responsive) for tests and
+// quick demos.
 #pragma once
 
 #include <QElapsedTimer>
@@ -11,8 +12,7 @@
 #include <functional>
 #include <optional>
 
-#include "sketch/tablet/hid_recording.h"
-#include "sketch/tablet/report_decoder.h"
+#include "sketch/tablet/recording_player.h"
 
 namespace sketch::gui {
 
@@ -31,9 +31,9 @@ class HidPlayback : public QObject {
   void stop();  ///< no more reports; does not emit finished()
   bool running() const { return running_; }
 
-  const tablet::PenFieldMap& map() const { return decoder_.map(); }
-  const tablet::HidRecording& recording() const { return recording_; }
-  std::size_t delivered() const { return next_; }  ///< events played so far
+  const tablet::PenFieldMap& map() const { return player_.map(); }
+  const tablet::HidRecording& recording() const { return player_.recording(); }
+  std::size_t delivered() const { return player_.played(); }  ///< events played so far
 
  signals:
   /// Every event was played.
@@ -42,12 +42,10 @@ class HidPlayback : public QObject {
  private:
   void tick();
 
-  tablet::HidRecording recording_;
-  tablet::ReportDecoder decoder_;
+  tablet::RecordingPlayer player_;
   PlaybackSpeed speed_;
   QTimer timer_;
   QElapsedTimer clock_;
-  std::size_t next_ = 0;
   bool running_ = false;
   std::int64_t last_tick_end_ns_ = -1;  ///< on clock_, when the last fast turn ended
 };

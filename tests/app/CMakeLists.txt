@@ -34,6 +34,7 @@ sketch_app_test(sketch_loading_tests app_loading SOURCES loading_test.cpp LIBRAR
 # Pen tablets in the app: .hid replays, live (fake) devices, Record input, unplugging.
 sketch_app_test(sketch_tablet_input_tests app_tablet_input SOURCES tablet_input_test.cpp
   LIBRARY sketch_gui DEFINITIONS ${hid_data})
+target_link_libraries(sketch_tablet_input_tests PRIVATE sketch_test_support)
 
 # The view's input and display: ribbons after a rotation, event timestamps, the saved pressure
 # curve (Qt and HID pens, the dialog, a restart), the live preview's work per sample.

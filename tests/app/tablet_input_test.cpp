@@ -31,7 +31,7 @@
 #include "sketch/mesh/off_file.h"
 #include "sketch/tablet/area_mapping.h"
 #include "sketch/tablet/hid_descriptor.h"
-#include "sketch/tablet/recording_device.h"
+#include "recording_device.h"
 #include "sketch/tablet/report_decoder.h"
 #include "sketch/tablet/report_encoder.h"
 #include "tablet_input.h"
@@ -40,6 +40,7 @@
 using namespace sketch;
 using namespace sketch::gui;
 using namespace sketch::tablet;
+using sketch::test::RecordingDevice;
 
 namespace {
 

@@ -1,17 +1,13 @@
-#include "sketch/tablet/recording_device.h"
+#include "recording_device.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cstring>
 #include <thread>
 
-namespace sketch::tablet {
+namespace sketch::test {
 
-std::string TabletDeviceInfo::name() const {
-  if (manufacturer.empty()) return product;
-  if (product.empty()) return manufacturer;
-  return manufacturer + " " + product;
-}
+using namespace sketch::tablet;
 
 RecordingDevice::RecordingDevice(HidRecording recording, AtEnd at_end, bool realtime)
     : recording_(std::move(recording)), at_end_(at_end), realtime_(realtime) {}
@@ -59,4 +55,4 @@ std::size_t RecordingDevice::read_report(std::span<std::uint8_t> buffer, int tim
   return n;
 }
 
-}  // namespace sketch::tablet
+}  // namespace sketch::test

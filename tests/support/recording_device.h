@@ -1,4 +1,6 @@
-// A TabletDevice that plays a hid-recorder capture: for tests, demos and the app's replay.
+// A fake TabletDevice for tests: it hands out a hid-recorder capture's raw reports as a device
+// would (optionally at the recorded pace), so the session, link and reconnect paths can be
+// tested without hardware. The app's own replay goes through tablet::RecordingPlayer instead.
 #pragma once
 
 #include <atomic>
@@ -7,9 +9,9 @@
 #include "sketch/tablet/hid_recording.h"
 #include "sketch/tablet/tablet_device.h"
 
-namespace sketch::tablet {
+namespace sketch::test {
 
-class RecordingDevice : public TabletDevice {
+class RecordingDevice : public tablet::TabletDevice {
  public:
   enum class AtEnd {
     unplug,  ///< after the last event, reads throw TabletDeviceError (like an unplugged device)
@@ -17,20 +19,20 @@ class RecordingDevice : public TabletDevice {
   };
 
   /// `realtime`: wait between events as the timestamps say (else deliver them at once).
-  RecordingDevice(HidRecording recording, AtEnd at_end, bool realtime = false);
+  RecordingDevice(tablet::HidRecording recording, AtEnd at_end, bool realtime = false);
 
-  TabletDeviceInfo info() const override;
+  tablet::TabletDeviceInfo info() const override;
   std::vector<std::uint8_t> report_descriptor() override { return recording_.descriptor; }
   std::size_t read_report(std::span<std::uint8_t> buffer, int timeout_ms) override;
 
   std::size_t delivered() const { return next_.load(); }
 
  private:
-  HidRecording recording_;
+  tablet::HidRecording recording_;
   AtEnd at_end_;
   bool realtime_;
   std::atomic<std::size_t> next_{0};
   std::int64_t start_us_ = -1;  ///< steady-clock time of the first read (realtime mode)
 };
 
-}  // namespace sketch::tablet
+}  // namespace sketch::test

@@ -7,10 +7,11 @@ set(SKETCH_TABLET_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/hid_recording.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pen_fields.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pressure_curve.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/recording_device.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/recording_header.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/recording_player.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report_decoder.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report_encoder.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/tablet_device.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/tablet_session.cpp
 )
 target_sources(sketch PRIVATE ${SKETCH_TABLET_SOURCES})

@@ -6,11 +6,13 @@
 #include <string>
 #include <vector>
 
-#include "sketch/tablet/recording_device.h"
+#include "recording_device.h"
 #include "tablet_test_support.h"
 
 namespace sketch::tablet {
 namespace {
+
+using sketch::test::RecordingDevice;
 
 bool has_comment(const HidRecording& r, const std::string& text) {
   return std::any_of(r.comments.begin(), r.comments.end(),

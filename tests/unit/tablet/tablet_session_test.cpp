@@ -8,12 +8,14 @@
 #include <mutex>
 #include <thread>
 
-#include "sketch/tablet/recording_device.h"
+#include "recording_device.h"
 #include "sketch/tablet/report_encoder.h"
 #include "tablet_test_support.h"
 
 namespace sketch::tablet::test {
 namespace {
+
+using sketch::test::RecordingDevice;
 
 struct Log {
   std::mutex mutex;
