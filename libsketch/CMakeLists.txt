@@ -9,6 +9,7 @@ target_sources(sketch PRIVATE
   src/geometry/affine_transform.cpp
   src/geometry/bbox.cpp
   src/geometry/plane.cpp
+  src/geometry/plane_construction.cpp
   src/geometry/plane_fit.cpp
   src/geometry/triangle.cpp
 )
@@ -25,6 +26,7 @@ target_sources(sketch PRIVATE
 target_sources(sketch PRIVATE
   src/camera/camera.cpp
   src/camera/camera_json.cpp
+  src/camera/camera_moves.cpp
 )
 # mesh: triangle meshes and our readers of PLY, OBJ and OFF; content hashes of mesh files.
 target_sources(sketch PRIVATE
@@ -36,10 +38,13 @@ target_sources(sketch PRIVATE
 )
 # strokes: strokes into 3D curves: the scene, projection, resampling, smoothing, fitting, snapping.
 target_sources(sketch PRIVATE
+  src/strokes/active_plane.cpp
   src/strokes/bezier.cpp
   src/strokes/curve.cpp
   src/strokes/curve_fitting.cpp
+  src/strokes/curve_picking.cpp
   src/strokes/drawn_stroke.cpp
+  src/strokes/press_action.cpp
   src/strokes/projection.cpp
   src/strokes/resample.cpp
   src/strokes/scene.cpp
@@ -47,6 +52,7 @@ target_sources(sketch PRIVATE
   src/strokes/snap_to_surface.cpp
   src/strokes/stroke.cpp
   src/strokes/stroke_csv.cpp
+  src/strokes/stroke_plane.cpp
 )
 # document: the .sketch.json document, its atomic saves, and the exports.
 target_sources(sketch PRIVATE

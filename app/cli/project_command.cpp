@@ -15,9 +15,10 @@
 #include "cli/commands.h"
 #include "cli/mesh_setup.h"
 #include "sketch/camera/camera_json.h"
-#include "sketch/mesh/content_hash.h"
 #include "sketch/document/document.h"
 #include "sketch/document/exports.h"
+#include "sketch/mesh/content_hash.h"
+#include "sketch/strokes/active_plane.h"
 #include "sketch/strokes/stroke_csv.h"
 
 namespace sketch::cli {
@@ -136,6 +137,8 @@ int run_project(const std::vector<std::string>& argv) {
     scene.add_plane(plane);
     doc.planes.push_back({plane, nullptr});
   }
+  // The active plane is the first --plane, as a new document's first plane is in the app.
+  stroke.settings = on_active_plane(stroke.settings, scene, 0);
 
   DrawnStroke drawn = draw_stroke(scene, stroke);
   drawn.label = args.value("label").value_or("");

@@ -4,12 +4,9 @@
 #include <vtkRenderer.h>
 
 #include <algorithm>
-#include <cmath>
 
 namespace sketch::gui {
 namespace {
-
-constexpr double kDegreesPerPixel = 0.4;
 
 Vec3d from(const double* p) {
   return {p[0], p[1], p[2]};
@@ -25,80 +22,33 @@ void CameraController::fit_clipping_range() {
   renderer_->ResetCameraClippingRange();
 }
 
+Camera CameraController::current() const {
+  const int* size = renderer_->GetSize();
+  return to_sketch(std::max(1, size[0]), std::max(1, size[1]));
+}
+
 void CameraController::rotate(double dx, double dy) {
-  vtkCamera* c = camera();
-  c->Azimuth(-dx * kDegreesPerPixel);
-  c->Elevation(-dy * kDegreesPerPixel);
-  c->OrthogonalizeViewUp();
-  fit_clipping_range();
+  apply(orbit(current(), dx, dy));
 }
 
 void CameraController::pan(double dx, double dy, double viewport_height) {
-  vtkCamera* c = camera();
-  const Vec3d position = from(c->GetPosition()), focal = from(c->GetFocalPoint());
-  const double distance = length(focal - position);
-  const double pixel =
-      c->GetParallelProjection()
-          ? 2 * c->GetParallelScale() / viewport_height
-          : 2 * distance * std::tan(c->GetViewAngle() * M_PI / 360) / viewport_height;
-  const Vec3d w = normalize(focal - position);
-  const Vec3d u = normalize(cross(w, from(c->GetViewUp())));
-  const Vec3d v = cross(u, w);
-  const Vec3d shift = (u * -dx + v * -dy) * pixel;
-  const Vec3d p = position + shift, f = focal + shift;
-  c->SetPosition(p.x, p.y, p.z);
-  c->SetFocalPoint(f.x, f.y, f.z);
-  fit_clipping_range();
+  Camera c = current();
+  c.viewport_height = viewport_height;
+  apply(sketch::pan(c, dx, dy));
 }
 
 void CameraController::zoom(double factor) {
-  vtkCamera* c = camera();
-  if (c->GetParallelProjection())
-    c->SetParallelScale(c->GetParallelScale() / factor);
-  else
-    c->Dolly(factor);
-  fit_clipping_range();
+  apply(dolly(current(), factor));
 }
 
 void CameraController::reset(const WorldBounds& bounds) {
-  if (bounds.empty()) {
-    renderer_->ResetCamera();
-  } else {
-    double b[6] = {bounds.lower.x, bounds.upper.x, bounds.lower.y,
-                   bounds.upper.y, bounds.lower.z, bounds.upper.z};
-    renderer_->ResetCamera(b);
-  }
+  if (!bounds.empty()) return apply(frame_bounds(current(), bounds));
+  renderer_->ResetCamera();
   fit_clipping_range();
 }
 
 void CameraController::preset(ViewPreset view, const WorldBounds& bounds) {
-  vtkCamera* c = camera();
-  Vec3d dir{0, 0, 1}, up{0, 1, 0};
-  switch (view) {
-    case ViewPreset::front:
-      dir = {0, 0, 1};
-      break;
-    case ViewPreset::back:
-      dir = {0, 0, -1};
-      break;
-    case ViewPreset::right:
-      dir = {1, 0, 0};
-      break;
-    case ViewPreset::left:
-      dir = {-1, 0, 0};
-      break;
-    case ViewPreset::top:
-      dir = {0, 1, 0}, up = {0, 0, -1};
-      break;
-    case ViewPreset::bottom:
-      dir = {0, -1, 0}, up = {0, 0, 1};
-      break;
-  }
-  const Vec3d focal = bounds.empty() ? Vec3d{} : bounds.center();
-  const Vec3d pos = focal + dir;
-  c->SetFocalPoint(focal.x, focal.y, focal.z);
-  c->SetPosition(pos.x, pos.y, pos.z);
-  c->SetViewUp(up.x, up.y, up.z);
+  apply(standard_view(current(), view, bounds));
   reset(bounds);
 }
 

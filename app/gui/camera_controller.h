@@ -1,29 +1,32 @@
-// Moving the view's camera the way sketch3d's users expect: right-drag rotates about the focal
-// point, middle-drag pans, the wheel zooms; presets and "reset view". Also the conversion of the
-// VTK camera into libsketch's camera contract.
+// The view's camera: right-drag rotates about the focal point, middle-drag pans, the wheel
+// zooms; presets and "reset view". The maths of each move is libsketch's
+// (sketch/camera/camera_moves.h); this adapter reads the VTK camera into the camera contract and
+// writes the moved camera back.
 #pragma once
 
-#include "sketch/geometry/bbox.h"
 #include "sketch/camera/camera.h"
+#include "sketch/camera/camera_moves.h"
+#include "sketch/geometry/bbox.h"
 
 class vtkCamera;
 class vtkRenderer;
 
 namespace sketch::gui {
 
-enum class ViewPreset { front, back, left, right, top, bottom };
+using ViewPreset = sketch::StandardView;
 
 class CameraController {
  public:
   explicit CameraController(vtkRenderer* renderer) : renderer_(renderer) {}
 
-  /// Trackball rotation about the focal point by a drag of (dx, dy) display pixels.
+  /// Trackball rotation about the focal point by a drag of (dx, dy) display pixels (orbit).
   void rotate(double dx, double dy);
   /// Moves the camera so the point under the cursor follows a drag of (dx, dy) pixels.
   void pan(double dx, double dy, double viewport_height);
   /// factor > 1 moves closer (or shrinks the parallel scale).
   void zoom(double factor);
-  /// Frames `bounds` looking from the current direction.
+  /// Frames `bounds` looking from the current direction (with no bounds, VTK frames what the
+  /// renderer shows).
   void reset(const WorldBounds& bounds);
   /// Looks at `bounds` from a standard direction (+y up, front looks down -z).
   void preset(ViewPreset view, const WorldBounds& bounds);
@@ -35,6 +38,8 @@ class CameraController {
 
  private:
   vtkCamera* camera() const;
+  /// to_sketch() for the renderer's own size in pixels.
+  Camera current() const;
   void fit_clipping_range();
   vtkRenderer* renderer_;
 };

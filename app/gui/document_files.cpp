@@ -17,20 +17,14 @@
 #include "recovery_prompt.h"
 #include "scan_jobs.h"
 #include "session.h"
-#include "sketch/mesh/content_hash.h"
 #include "sketch/document/exports.h"
+#include "sketch/geometry/plane_construction.h"
+#include "sketch/mesh/content_hash.h"
 
 namespace sketch::gui {
 namespace {
 
 constexpr int kMaxRecent = 8;
-
-DocumentPlane default_plane(const WorldBounds& bounds) {
-  DocumentPlane p;
-  p.plane.point = bounds.empty() ? Vec3d{} : bounds.center();
-  p.plane.normal = {0, 0, 1};
-  return p;
-}
 
 bool no_dialogs() {
   return qEnvironmentVariableIsSet("SKETCH3D_NO_DIALOGS");
@@ -136,7 +130,7 @@ void DocumentFiles::new_document(const QStringList& meshes, const QString& path,
     restored_ = false;
     session_.reset(std::move(doc), std::move(scans), take_document_path(path));
     if (with_plane) {
-      std::vector<DocumentPlane> planes{default_plane(session_.bounds())};
+      std::vector<DocumentPlane> planes{{default_plane(session_.bounds()), nullptr}};
       session_.set_planes(planes);
     }
     emit opened();

@@ -8,6 +8,8 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 
+#include "sketch/geometry/plane_construction.h"
+
 namespace sketch::gui {
 
 PlaneGizmo::PlaneGizmo(vtkRenderWindowInteractor* interactor,
@@ -44,11 +46,7 @@ PlaneGizmo::~PlaneGizmo() {
 void PlaneGizmo::show(const DrawingPlane& plane, const WorldBounds& bounds) {
   plane_ = plane;
   auto* r = static_cast<vtkImplicitPlaneRepresentation*>(widget_->GetRepresentation());
-  WorldBounds b = bounds;
-  if (b.empty()) {
-    b.grow(plane.point - Vec3d{1, 1, 1});
-    b.grow(plane.point + Vec3d{1, 1, 1});
-  }
+  const WorldBounds b = plane_handle_bounds(plane, bounds);
   double box[6] = {b.lower.x, b.upper.x, b.lower.y, b.upper.y, b.lower.z, b.upper.z};
   r->PlaceWidget(box);
   r->SetOrigin(plane.point.x, plane.point.y, plane.point.z);

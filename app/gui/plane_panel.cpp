@@ -9,7 +9,8 @@
 
 #include "document_commands.h"
 #include "session.h"
-#include "sketch/strokes/curve.h"
+#include "sketch/geometry/plane_construction.h"
+#include "sketch/strokes/stroke_plane.h"
 
 namespace sketch::gui {
 
@@ -107,14 +108,16 @@ void PlanePanel::apply_numbers() {
   set_active(p, tr("Move plane"));
 }
 
+DrawingPlane PlanePanel::active_or_new() const {
+  const auto& planes = session_.document().planes;
+  if (!planes.empty()) return planes[session_.active_plane].plane;
+  DrawingPlane p;
+  p.point = new_plane_point(session_.bounds());
+  return p;
+}
+
 void PlanePanel::preset(const Vec3d& normal, const QString& name) {
-  DrawingPlane p = session_.document().planes.empty()
-                       ? DrawingPlane{}
-                       : session_.document().planes[session_.active_plane].plane;
-  if (session_.document().planes.empty() && !session_.bounds().empty())
-    p.point = session_.bounds().center();
-  p.normal = normal;
-  set_active(p, tr("%1 plane").arg(name));
+  set_active(with_normal(active_or_new(), normal), tr("%1 plane").arg(name));
 }
 
 void PlanePanel::facing_view() {
@@ -124,36 +127,23 @@ void PlanePanel::facing_view() {
 
 void PlanePanel::through_picked_point() {
   if (!picked_) return emit message(tr("Pick a surface point first (Select mode, click)"));
-  DrawingPlane p = session_.document().planes.empty()
-                       ? DrawingPlane{}
-                       : session_.document().planes[session_.active_plane].plane;
-  p.point = picked_->point;
-  set_active(p, tr("Plane through picked point"));
+  set_active(through_point(active_or_new(), picked_->point), tr("Plane through picked point"));
 }
 
 void PlanePanel::along_picked_normal() {
   if (!picked_) return emit message(tr("Pick a surface point first (Select mode, click)"));
-  // A plane that contains the surface normal and faces the view as well as it can.
   const Camera c = view_camera_();
-  const Vec3d sn = normalize(picked_->normal);
-  const Vec3d view = normalize(c.focal_point - c.position);
-  Vec3d n = view - sn * dot(view, sn);
-  if (length(n) < 1e-9) n = c.frame().u;
-  DrawingPlane p;
-  p.point = picked_->point;
-  p.normal = normalize(n);
-  p.u_axis = sn;
-  set_active(p, tr("Plane along surface normal"));
+  set_active(along_surface_normal(picked_->point, picked_->normal, c.focal_point - c.position,
+                                  c.frame().u),
+             tr("Plane along surface normal"));
 }
 
 void PlanePanel::fit_to_selected_stroke() {
   const auto sel = selected_stroke_();
   if (!sel) return emit message(tr("Select a stroke first"));
-  std::vector<Vec3d> pts;
-  for (const auto& hit : session_.document().strokes[*sel].projection.points)
-    if (hit) pts.push_back(hit->point);
   try {
-    set_active(fit_plane(pts), tr("Fit plane to stroke"));
+    set_active(fit_plane_to_stroke(session_.document().strokes[*sel].projection),
+               tr("Fit plane to stroke"));
   } catch (const std::exception& e) {
     emit message(tr("Cannot fit a plane: %1").arg(e.what()));
   }
@@ -162,9 +152,8 @@ void PlanePanel::fit_to_selected_stroke() {
 void PlanePanel::add_plane() {
   std::vector<DocumentPlane> planes = session_.document().planes;
   DocumentPlane p;
-  p.plane.point = session_.bounds().empty() ? Vec3d{} : session_.bounds().center();
   const Camera c = view_camera_();
-  p.plane.normal = -normalize(c.focal_point - c.position);
+  p.plane = sketch::facing_view(new_plane_point(session_.bounds()), c.focal_point - c.position);
   planes.push_back(p);
   session_.active_plane = static_cast<int>(planes.size()) - 1;
   session_.undo_stack()->push(new SetPlanesCommand(session_, std::move(planes), tr("Add plane")));

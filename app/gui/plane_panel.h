@@ -45,6 +45,8 @@ class PlanePanel : public QDockWidget {
 
  private:
   void set_active(const DrawingPlane& plane, const QString& what);
+  /// The active plane, or a new one at new_plane_point() when the document has none.
+  DrawingPlane active_or_new() const;
   void apply_numbers();
 
   Session& session_;

@@ -1,7 +1,9 @@
 #include "session.h"
 
-#include <cmath>
-#include <limits>
+#include <algorithm>
+
+#include "sketch/strokes/active_plane.h"
+#include "sketch/strokes/curve_picking.h"
 
 namespace sketch::gui {
 
@@ -54,34 +56,12 @@ void Session::save(const QString& path) {
 }
 
 int Session::active_plane_surface() const {
-  if (active_plane < 0 || active_plane >= static_cast<int>(document_.planes.size())) return -1;
-  return static_cast<int>(document_.meshes.size()) + active_plane;
+  return plane_surface(scene_, active_plane).value_or(-1);
 }
 
 std::optional<std::size_t> Session::stroke_at(const Camera& view, double x, double y,
                                               double radius_px) const {
-  std::optional<std::size_t> best;
-  double best_d = radius_px;
-  for (std::size_t i = 0; i < document_.strokes.size(); ++i) {
-    const DrawnStroke& s = document_.strokes[i];
-    for (const auto& piece : evaluate_curve_geometry(s.curve, s.width, 4)) {
-      for (std::size_t k = 0; k + 1 < piece.size(); ++k) {
-        // Distance from (x, y) to the projected segment.
-        const Vec3d a = view.to_display(piece[k].position);
-        const Vec3d b = view.to_display(piece[k + 1].position);
-        if (a.z <= 0 || b.z <= 0) continue;  // behind the eye
-        const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-        double u = len2 > 0 ? ((x - a.x) * dx + (y - a.y) * dy) / len2 : 0;
-        u = std::clamp(u, 0.0, 1.0);
-        const double d = std::hypot(a.x + u * dx - x, a.y + u * dy - y);
-        if (d < best_d) {
-          best_d = d;
-          best = i;
-        }
-      }
-    }
-  }
-  return best;
+  return stroke_under_pointer(document_.strokes, view, x, y, radius_px);
 }
 
 void Session::insert_stroke(std::size_t index, DrawnStroke stroke) {

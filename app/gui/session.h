@@ -42,10 +42,11 @@ class Session : public QObject {
   Color color;
   int active_plane = 0;  ///< index into document().planes
 
-  /// Scene surface index of the active plane, or -1.
+  /// Scene surface index of the active plane, or -1 (plane_surface in
+  /// sketch/strokes/active_plane.h).
   int active_plane_surface() const;
   /// Index of the stroke whose curve passes nearest display point (x, y) within `radius_px`
-  /// in the current view, or nullopt.
+  /// in the current view, or nullopt (stroke_under_pointer in sketch/strokes/curve_picking.h).
   std::optional<std::size_t> stroke_at(const Camera& view, double x, double y,
                                        double radius_px) const;
 

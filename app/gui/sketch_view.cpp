@@ -9,8 +9,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace sketch::gui {
+namespace {
+
+/// The buttons a press can mean something with; none for the others.
+std::optional<PressButton> press_button(Qt::MouseButton button) {
+  switch (button) {
+    case Qt::LeftButton:
+      return PressButton::left;
+    case Qt::MiddleButton:
+      return PressButton::middle;
+    case Qt::RightButton:
+      return PressButton::right;
+    default:
+      return std::nullopt;
+  }
+}
+
+}  // namespace
 
 SketchView::SketchView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
   setRenderWindow(window_.Get());
@@ -105,6 +123,35 @@ bool SketchView::event(QEvent* event) {
   return QVTKOpenGLNativeWidget::event(event);
 }
 
+bool SketchView::start_press(PressAction action, const PenSample& s, ulong timestamp) {
+  switch (action) {
+    case PressAction::rotate:
+      drag_ = Drag::rotate;
+      break;
+    case PressAction::pan:
+      drag_ = Drag::pan;
+      break;
+    case PressAction::draw:
+      drag_ = Drag::draw;
+      begin_stroke(s, timestamp);
+      break;
+    case PressAction::erase:
+      drag_ = Drag::erase;
+      emit picked(s.x, s.y, ToolMode::erase);
+      break;
+    case PressAction::select:
+      drag_ = Drag::none;
+      emit picked(s.x, s.y, ToolMode::select);
+      break;
+    case PressAction::move_plane:
+      drag_ = Drag::pass_to_vtk;
+      return false;
+    case PressAction::none:
+      break;
+  }
+  return true;
+}
+
 bool SketchView::handle_mouse(QEvent* event) {
   if (event->type() == QEvent::Wheel) {
     const auto* w = static_cast<QWheelEvent*>(event);
@@ -119,32 +166,11 @@ bool SketchView::handle_mouse(QEvent* event) {
   const QPointF pos = m->localPos();
   if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseButtonDblClick) {
     last_pos_ = pos;
-    if (m->button() == Qt::RightButton) {
-      drag_ = Drag::rotate;
-    } else if (m->button() == Qt::MiddleButton) {
-      drag_ = Drag::pan;
-    } else if (m->button() == Qt::LeftButton) {
-      switch (mode_) {
-        case ToolMode::draw: {
-          drag_ = Drag::draw;
-          PenSample s = to_display(pos.x(), pos.y());
-          s.pressure = 1.0;  // the mouse draws with constant pressure
-          begin_stroke(s, m->timestamp());
-          break;
-        }
-        case ToolMode::plane:
-          drag_ = Drag::pass_to_vtk;
-          return false;
-        case ToolMode::select:
-        case ToolMode::erase: {
-          drag_ = mode_ == ToolMode::erase ? Drag::erase : Drag::none;
-          const PenSample s = to_display(pos.x(), pos.y());
-          emit picked(s.x, s.y, mode_);
-          break;
-        }
-      }
-    }
-    return true;
+    const auto button = press_button(m->button());
+    if (!button) return true;
+    PenSample s = to_display(pos.x(), pos.y());
+    s.pressure = 1.0;  // the mouse draws with constant pressure
+    return start_press(press_action(mode_, Pointer::mouse, *button), s, m->timestamp());
   }
   if (event->type() == QEvent::MouseMove) {
     const double dpr = devicePixelRatioF();
@@ -194,19 +220,12 @@ bool SketchView::handle_tablet(QTabletEvent* t) {
   s.pressure = pressure_curve_(t->pressure());
   s.tilt_x = t->xTilt();
   s.tilt_y = -t->yTilt();  // Qt's y tilt points down the screen; ours up, like display y
-  const bool eraser = t->pointerType() == QTabletEvent::Eraser;
+  const Pointer pointer =
+      t->pointerType() == QTabletEvent::Eraser ? Pointer::eraser_end : Pointer::pen_tip;
   switch (t->type()) {
     case QEvent::TabletPress:
       tablet_down_ = true;
-      if (eraser || mode_ == ToolMode::erase) {
-        drag_ = Drag::erase;
-        emit picked(s.x, s.y, ToolMode::erase);
-      } else if (mode_ == ToolMode::draw) {
-        drag_ = Drag::draw;
-        begin_stroke(s, t->timestamp());
-      } else if (mode_ == ToolMode::select) {
-        emit picked(s.x, s.y, ToolMode::select);
-      }
+      start_press(press_action(mode_, pointer), s, t->timestamp());
       break;
     case QEvent::TabletMove:
       if (drag_ == Drag::draw) {

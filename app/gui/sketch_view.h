@@ -1,9 +1,9 @@
 // The 3D view: a VTK render window in a Qt widget, with sketch3d's own input handling.
 //
 // VTK's Qt adapter ignores tablet events and would map the mouse buttons to its own camera
-// style, so every input event is handled here first: in Draw mode left-drag (or the pen) draws,
-// right-drag rotates, middle-drag pans and the wheel zooms in every mode. Only in Plane mode do
-// left-button events reach VTK, where the plane gizmo takes them.
+// style, so every input event is handled here first. What a press does (draw, erase, select,
+// rotate, pan, or the plane gizmo's, which VTK then gets) is press_action() of libsketch
+// (sketch/strokes/press_action.h), for the mouse and the pen alike; the wheel zooms.
 #pragma once
 
 #include <QVTKOpenGLNativeWidget.h>
@@ -17,6 +17,7 @@
 #include "camera_controller.h"
 #include "sketch/camera/camera.h"
 #include "sketch/strokes/pen_sample.h"
+#include "sketch/strokes/press_action.h"
 #include "sketch/tablet/pressure_curve.h"
 
 class vtkRenderer;
@@ -26,7 +27,7 @@ class QInputEvent;
 
 namespace sketch::gui {
 
-enum class ToolMode { draw, plane, select, erase };
+using ToolMode = sketch::Tool;
 
 class SketchView : public QVTKOpenGLNativeWidget {
   Q_OBJECT
@@ -72,6 +73,9 @@ class SketchView : public QVTKOpenGLNativeWidget {
  private:
   bool handle_mouse(QEvent* event);
   bool handle_tablet(QTabletEvent* event);
+  /// Starts what a press does at `s` (display coordinates), mouse and pen alike; false when
+  /// the press belongs to VTK (the plane gizmo).
+  bool start_press(PressAction action, const PenSample& s, ulong timestamp);
   /// `timestamp`: the first event's, in milliseconds (QInputEvent::timestamp()).
   void begin_stroke(PenSample s, ulong timestamp);
   void add_sample(PenSample s);

@@ -7,6 +7,7 @@
 #include "document_commands.h"
 #include "scene_actors.h"
 #include "session.h"
+#include "sketch/strokes/active_plane.h"
 #include "sketch/strokes/curve.h"
 #include "sketch/strokes/drawn_stroke.h"
 #include "sketch_view.h"
@@ -15,18 +16,7 @@ namespace sketch::gui {
 namespace {
 
 StrokeSettings settings_for(const Session& session) {
-  StrokeSettings s = session.settings;
-  // Planes: draw on the active one only.
-  if (s.placement == Placement::plane || s.placement == Placement::meshes_then_plane) {
-    const int plane = session.active_plane_surface();
-    if (plane >= 0) {
-      s.surfaces.clear();
-      for (int i = 0; i < static_cast<int>(session.document().meshes.size()); ++i)
-        s.surfaces.push_back(i);
-      s.surfaces.push_back(plane);
-    }
-  }
-  return s;
+  return on_active_plane(session.settings, session.scene(), session.active_plane);
 }
 
 }  // namespace

@@ -51,15 +51,12 @@ void TabletPen::begin(const TabletReport& r) {
   time_origin_ = r.time;
   first_sample_ = true;
   const PenSample s = sample_of(r, time_origin_);
-  const ToolMode mode = view_.mode();
-  if (r.eraser_end() || mode == ToolMode::erase) {
-    action_ = Action::erase;
-  } else if (mode == ToolMode::draw && !view_.drawing()) {
-    // (A mouse stroke in progress keeps the stroke tool; this pen stroke is then ignored.)
-    action_ = Action::draw;
-  } else {
-    action_ = Action::none;
-    if (mode == ToolMode::select) emit view_.picked(s.x, s.y, ToolMode::select);
+  action_ = press_action(view_.mode(), r.eraser_end() ? Pointer::eraser_end : Pointer::pen_tip);
+  // (A mouse stroke in progress keeps the stroke tool; this pen stroke is then ignored.)
+  if (action_ == PressAction::draw && view_.drawing()) action_ = PressAction::none;
+  if (action_ == PressAction::select) {
+    action_ = PressAction::none;  // a select is one pick: the moves that follow do nothing
+    emit view_.picked(s.x, s.y, ToolMode::select);
   }
 }
 
@@ -68,23 +65,23 @@ void TabletPen::sample(const TabletReport& r) {
   const bool first = first_sample_;
   first_sample_ = false;
   switch (action_) {
-    case Action::draw:
+    case PressAction::draw:
       if (first)
         emit view_.stroke_started(s, view_.camera());
       else
         emit view_.stroke_sample(s);
       break;
-    case Action::erase:
+    case PressAction::erase:
       emit view_.picked(s.x, s.y, ToolMode::erase);
       break;
-    case Action::none:
+    default:
       break;
   }
 }
 
 void TabletPen::end() {
-  if (action_ == Action::draw) emit view_.stroke_finished();
-  action_ = Action::none;
+  if (action_ == PressAction::draw) emit view_.stroke_finished();
+  action_ = PressAction::none;
 }
 
 }  // namespace sketch::gui

@@ -3,9 +3,11 @@
 // the pressure, and the view's own signals carry them, so they take exactly the path of live
 // Qt tablet input: tip down -> stroke_started, moves with the tip down -> stroke_sample, tip up
 // -> stroke_finished; the eraser end (or Erase mode) -> picked(erase); in range -> hovered.
+// What a pen press does is press_action() (sketch/strokes/press_action.h), as for the mouse.
 #pragma once
 
 #include "sketch/strokes/pen_sample.h"
+#include "sketch/strokes/press_action.h"
 #include "sketch/tablet/area_mapping.h"
 #include "sketch/tablet/pen_fields.h"
 #include "sketch/tablet/tablet_report.h"
@@ -40,7 +42,6 @@ class TabletPen {
   PenSample sample_of(const tablet::TabletReport& report, double time_origin) const;
 
  private:
-  enum class Action { none, draw, erase };
   void begin(const tablet::TabletReport& r);
   void sample(const tablet::TabletReport& r);
   void end();
@@ -49,7 +50,7 @@ class TabletPen {
   tablet::PenFieldMap map_;
   tablet::TabletCallbacks callbacks_;  // before tracker_, which keeps a reference to it
   tablet::StrokeTracker tracker_;
-  Action action_ = Action::none;
+  PressAction action_ = PressAction::none;  ///< of the stroke in progress: none, draw or erase
   bool first_sample_ = false;
   double time_origin_ = 0;
 };

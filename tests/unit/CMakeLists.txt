@@ -16,3 +16,4 @@ target_link_libraries(sketch_unit_tests PRIVATE sketch::sketch GTest::gtest_main
 target_compile_definitions(sketch_unit_tests PRIVATE
   SKETCH_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
 gtest_discover_tests(sketch_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+add_subdirectory(camera)

@@ -1,9 +1,13 @@
 # Strokes into 3D curves: scene, projection, fitting, attachment, documents, exports.
 add_executable(sketch_strokes_tests
+  active_plane_test.cpp
+  curve_picking_test.cpp
   document_test.cpp
+  drawing_planes_test.cpp
   exports_test.cpp
   fitting_test.cpp
   schema_check.cpp
+  press_action_test.cpp
   projection_test.cpp
   sample_limit_test.cpp
   scene_test.cpp
