@@ -1,5 +1,6 @@
 # libFuzzer targets for the tablet layer (the descriptor parser, the report decoder with the
-# encoder as its inverse, the .hid reader) and for the PLY mesh reader. Needs clang
+# encoder as its inverse, the .hid reader), for the mesh readers (PLY, OBJ, OFF) and for the
+# text inputs: the .sketch.json document, camera.json, stroke CSV and the CLI's ray file. Needs clang
 # (-fsanitize=fuzzer); each target runs for SKETCH_FUZZ_SECONDS as a ctest test labelled "fuzz".
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
 #         -DSKETCH_BUILD_FUZZ=ON -DSKETCH_BUILD_APP=OFF -DSKETCH_BUILD_VALIDATION=OFF
@@ -9,6 +10,9 @@ set(SKETCH_FUZZ_SECONDS 6 CACHE STRING "Seconds each fuzz target runs under ctes
 # A fixed seed and a fixed number of runs make the ctest runs repeatable (CI must not fail by
 # chance); fuzz longer by hand with a random seed, e.g. fuzz_decoder -max_total_time=600.
 set(SKETCH_FUZZ_RUNS 30000 CACHE STRING "Inputs each fuzz target tries under ctest")
+# The four text-input targets (document, camera, stroke CSV, ray file) get less, so that the
+# whole fuzz label stays within about a minute.
+set(SKETCH_FUZZ_TEXT_SECONDS 3 CACHE STRING "Seconds each text-input fuzz target runs under ctest")
 if(NOT SKETCH_BUILD_FUZZ)
   return()
 endif()
@@ -77,5 +81,44 @@ foreach(format ply obj off)
     COMMAND ${target} -seed=1 -runs=${SKETCH_FUZZ_RUNS} -max_total_time=${SKETCH_FUZZ_SECONDS}
       -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 ${corpus}
       ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${format} ${regressions})
+  set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120)
+endforeach()
+
+# The text inputs: the .sketch.json document reader (with its writer, for the round trip and
+# the preserved unknown keys), camera.json, stroke CSV and the ray file of sketch3d-cli
+# (app/cli/ray_file.cpp, which needs neither Qt nor VTK). Each compiles the sources it needs;
+# seeds are committed in tests/fuzz/seeds/<target>, regressions in tests/fuzz/regressions/<target>.
+find_package(nlohmann_json 3 REQUIRED)
+set(src ${CMAKE_SOURCE_DIR}/libsketch/src)
+set(camera_sources ${src}/camera/camera.cpp ${src}/camera/camera_json.cpp
+  ${src}/document/json_reading.cpp)
+set(fuzz_document_sources document_fuzz.cpp ${camera_sources} ${src}/document/document_json.cpp
+  ${src}/document/preserved_json.cpp ${src}/geometry/affine_transform.cpp
+  ${src}/strokes/stroke.cpp ${src}/strokes/bezier.cpp ${src}/strokes/curve.cpp
+  ${src}/strokes/curve_fitting.cpp ${src}/strokes/resample.cpp ${src}/strokes/smoothing.cpp)
+set(fuzz_camera_sources camera_fuzz.cpp ${camera_sources})
+set(fuzz_stroke_csv_sources stroke_csv_fuzz.cpp ${src}/strokes/stroke_csv.cpp
+  ${src}/strokes/stroke.cpp)
+set(fuzz_ray_file_sources ray_file_fuzz.cpp ${CMAKE_SOURCE_DIR}/app/cli/ray_file.cpp)
+foreach(name document camera stroke_csv ray_file)
+  set(target fuzz_${name})
+  add_executable(${target} ${${target}_sources})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include ${src}
+    ${CMAKE_SOURCE_DIR}/app)
+  target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_features(${target} PRIVATE cxx_std_20)
+  target_compile_options(${target} PRIVATE -g -O1 -fno-omit-frame-pointer
+    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name})
+  file(MAKE_DIRECTORY ${corpus})
+  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  add_test(NAME ${target}_regressions
+    COMMAND ${target} -runs=0 -rss_limit_mb=2048 ${regressions})
+  set_tests_properties(${target}_regressions PROPERTIES LABELS fuzz TIMEOUT 60)
+  add_test(NAME ${target}
+    COMMAND ${target} -seed=1 -runs=${SKETCH_FUZZ_RUNS}
+      -max_total_time=${SKETCH_FUZZ_TEXT_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=8192
+      -print_final_stats=1 ${corpus} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name} ${regressions})
   set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120)
 endforeach()

@@ -50,6 +50,10 @@ TEST(OffFile, ErrorsNameTheLineAndTheProblem) {
             std::string::npos);
   EXPECT_NE(error_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4 0 1 2\n").find("fewer than 4"),
             std::string::npos);
+  // A vertex count whose "+ 1" wraps around (found by fuzz_off): an error, not a huge resize.
+  EXPECT_NE(error_of("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n18446744073709551615 0 1 2\n")
+                .find("test.off:6: face 0: has fewer than 18446744073709551615"),
+            std::string::npos);
   EXPECT_NE(error_of("OFF\n99999999999 1 0\n").find("absurdly large"), std::string::npos);
   EXPECT_NE(error_of("OFF BINARY\n").find("binary"), std::string::npos);
   EXPECT_NE(error_of("OFF\n3 1 0\n0 0 0\n").find("1 of 3 vertices"), std::string::npos);

@@ -120,7 +120,9 @@ Json parse_limited(const std::string& text, int max_depth) {
   };
   try {
     return Json::parse(text, limit);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
+    // parse_error, and out_of_range for a number too large for a double ("1e400"): both
+    // are bad input, reported as ShapeError like any other.
     std::string what = e.what();
     // Drop nlohmann's "[json.exception.parse_error.101] " prefix.
     if (auto p = what.find("] "); what.rfind("[json.exception", 0) == 0 && p != std::string::npos)

@@ -112,7 +112,7 @@ TriangleMesh read_off(std::istream& in, const std::string& name, const CancelTok
       lines.fail("file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
     std::size_t n = 0;
     lines.require(parse(tok[0], n), "face " + std::to_string(f) + ": expected a vertex count");
-    lines.require(tok.size() >= n + 1, "face " + std::to_string(f) + ": has fewer than " +
+    lines.require(n < tok.size(), "face " + std::to_string(f) + ": has fewer than " +
                                            std::to_string(n) + " vertex indices");
     poly.resize(n);
     for (std::size_t j = 0; j < n; ++j) {
