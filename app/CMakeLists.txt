@@ -2,12 +2,14 @@
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel FiltersGeometry IOGeometry IOLegacy IOPLY IOXML)
 
+# The vtkPolyData adapter the ParaView plugin shares, built against this VTK.
+add_subdirectory(${PROJECT_SOURCE_DIR}/adapters/vtk ${CMAKE_CURRENT_BINARY_DIR}/adapters-vtk)
+
 add_library(sketch_vtk STATIC
   common/mesh_loader.cpp
-  common/vtk_mesh_adapter.cpp
 )
 target_include_directories(sketch_vtk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(sketch_vtk PUBLIC sketch::sketch
+target_link_libraries(sketch_vtk PUBLIC sketch::sketch sketch::vtk_adapter
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeometry VTK::IOGeometry VTK::IOLegacy
   VTK::IOPLY VTK::IOXML)
 

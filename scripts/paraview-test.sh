@@ -10,15 +10,17 @@
 #    python3-paraview's files exist under /usr): the copy names the private prefix for those
 #    files and /usr for everything else. pvbatch finds ParaView's Python through PYTHONPATH.
 #    Nothing under /usr is changed.
-# 3. Configures and builds in build-paraview/ (Ninja, -j2), then runs tests/paraview/run.sh.
+# 3. Configures and builds in build-paraview/ (or SKETCH_PV_BUILD; Ninja, -j2), then runs
+#    tests/paraview/run.sh.
 #
-# Environment: SKETCH_PV_CACHE (default /var/cache/sketch3d, or build-paraview/.cache when not
+# Environment: SKETCH_PV_BUILD is the build directory (default build-paraview/);
+# SKETCH_PV_CACHE (default /var/cache/sketch3d, or the build directory's .cache when not
 # writable) holds the private prefix; SKETCH_CLI is sketch3d-cli (default build/app/sketch3d-cli,
 # built when missing).
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${root}/build-paraview"
+build="${SKETCH_PV_BUILD:-${root}/build-paraview}"
 cache="${SKETCH_PV_CACHE:-/var/cache/sketch3d}"
 mkdir -p "${cache}" 2>/dev/null && [ -w "${cache}" ] || cache="${build}/.cache"
 mkdir -p "${cache}" "${build}"

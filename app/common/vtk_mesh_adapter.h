@@ -1,25 +1,12 @@
-// The one place where VTK polygon data and libsketch meshes meet.
+// The app's names for the shared vtkPolyData <-> TriangleMesh adapter (adapters/vtk), which
+// the ParaView plugin compiles too.
 #pragma once
 
-#include <vtkSmartPointer.h>
-
-#include "sketch/cancel.h"
-#include "sketch/mesh/mesh.h"
-
-class vtkPolyData;
+#include "sketch_vtk/mesh_adapter.h"
 
 namespace sketch::app {
 
-/// Polygons (then triangle strips) in cell order, each fan-triangulated (DESIGN.md contract).
-/// Vertices, lines and empty cells are ignored. The points are read in double and recentred
-/// (set_world_positions): a double-precision vtkPolyData keeps its precision. Throws
-/// std::range_error for a point beyond kMaxCoordinate.
-TriangleMesh to_triangle_mesh(vtkPolyData* poly);
-
-/// The mesh as vtkPolyData with one triangle cell per mesh triangle, in order, in the mesh's
-/// own frame (float positions, without its origin): place the actor at mesh.origin. `cancel`
-/// (optional) is polled every 65536 points and triangles (throws sketch::Cancelled).
-vtkSmartPointer<vtkPolyData> to_poly_data(const TriangleMesh& mesh,
-                                          const CancelToken* cancel = nullptr);
+using sketch_vtk::to_poly_data;
+using sketch_vtk::to_triangle_mesh;
 
 }  // namespace sketch::app

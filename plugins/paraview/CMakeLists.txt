@@ -23,6 +23,11 @@ find_package(ParaView 5.11 REQUIRED)
 if(NOT PARAVIEW_USE_MPI)
   message(STATUS "sketch3d: this ParaView has no MPI; the plugin works serially only")
 endif()
+# The vtkPolyData adapter the app uses too, compiled here against ParaView's VTK.
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../adapters/vtk ${CMAKE_CURRENT_BINARY_DIR}/adapters-vtk)
+# libsketch's stroke defaults, for Sketch.xml's default_values (SketchFilters/Sketch.xml.in).
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/SketchStrokeDefaults.cmake)
+sketch_stroke_defaults()
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")

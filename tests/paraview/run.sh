@@ -40,6 +40,7 @@ run cli_reference bash -c "
     --camera '${camera}' --stroke '${stroke}' --out '${out}/doc.sketch.json'
   '${SKETCH_CLI}' export '${out}/doc.sketch.json' --format vtp --out '${out}/doc.vtp'"
 
+run defaults pvbatch "${here}/test_defaults.py" "${out}"
 run reader pvbatch "${here}/test_reader.py" "${out}"
 run projection pvbatch "${here}/test_projection.py" "${out}"
 # A display number away from xvfb-run's default 99, which other test suites on the machine use.
@@ -47,6 +48,7 @@ xvfb=(xvfb-run -a -n $((200 + RANDOM % 600)) -s "-screen 0 1280x1024x24")
 run camera_from_view "${xvfb[@]}" pvbatch "${here}/test_camera_view.py" "${out}"
 run curve_on_surface pvbatch "${here}/test_curve_on_surface.py" "${out}"
 run georeferenced pvbatch "${here}/test_georeferenced.py" "${out}"
+run surface_cache pvbatch "${here}/test_surface_cache.py" "${out}"
 mpi=(mpiexec -n 2 --oversubscribe -x PYTHONPATH -x SKETCH_PLUGIN)
 [ "$(id -u)" -ne 0 ] || mpi+=(--allow-run-as-root)
 run mpi_2_ranks "${mpi[@]}" pvbatch "${here}/test_mpi.py" "${out}"

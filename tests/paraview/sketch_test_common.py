@@ -60,6 +60,25 @@ def point_array(data, name):
     return [a.GetTuple(i) if n > 1 else a.GetTuple1(i) for i in range(a.GetNumberOfTuples())]
 
 
+# The arrays of the filters' outputs (docs/paraview.md), on every rank, even without points.
+CURVE_POINT_ARRAYS = ("width", "pressure", "arc_length", "surface", "triangle_id", "piece",
+                      "stroke")
+CURVE_CELL_ARRAYS = ("piece", "stroke")
+HIT_POINT_ARRAYS = ("sample", "piece", "surface", "triangle_id", "barycentric", "t", "normal",
+                    "pressure")
+
+
+def array_names(attributes):
+    """The names of the arrays of a vtkPointData, vtkCellData or vtkFieldData."""
+    return {attributes.GetArrayName(i) for i in range(attributes.GetNumberOfArrays())}
+
+
+def surface_builds(proxy):
+    """The filter's SurfaceBuilds: how many times it built its surface's mesh and BVH."""
+    proxy.SMProxy.UpdatePropertyInformation()
+    return proxy.SMProxy.GetProperty("SurfaceBuilds").GetElement(0)
+
+
 def points_of(data):
     return [data.GetPoint(i) for i in range(data.GetNumberOfPoints())]
 

@@ -24,6 +24,9 @@ enum class OnMiss {
   plane,  ///< missed samples are carried on a view-parallel plane at the last hit's depth
 };
 
+/// The defaults below are the only place a new stroke's settings are written: the app, the CLI
+/// and the ParaView plugin (its properties and Sketch.xml's default_values, generated at
+/// configure time) all start from them.
 struct StrokeSettings {
   Placement placement = Placement::meshes;
   OnMiss on_miss = OnMiss::split;

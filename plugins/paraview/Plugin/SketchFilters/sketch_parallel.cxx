@@ -25,6 +25,16 @@ std::int64_t exclusive_offset(vtkMultiProcessController* controller, std::int64_
   return offset;
 }
 
+SurfacePiece globally_numbered(vtkMultiProcessController* controller, const SurfacePiece& local,
+                               bool has_global_ids) {
+  SurfacePiece piece = local;
+  const std::int64_t offset = exclusive_offset(controller, static_cast<std::int64_t>(local.size()));
+  if (!has_global_ids)
+    for (std::int64_t& id : piece.global_ids)
+      id += offset;
+  return piece;
+}
+
 int first_rank_with(vtkMultiProcessController* controller, bool has) {
   if (!controller) return has ? 0 : -1;
   const int n = controller->GetNumberOfProcesses();
@@ -82,6 +92,24 @@ SurfacePiece gather_triangles(vtkMultiProcessController* controller, const Surfa
     out.global_ids.push_back(id);
   }
   sketch::set_world_positions(*out.mesh, world);
+  return out;
+}
+
+QueryPiece query_piece(
+    vtkMultiProcessController* controller, const CachedSurface& surface,
+    const std::function<std::vector<std::uint32_t>(const sketch::Scene&)>& candidates) {
+  if (!controller) return {surface.piece, surface.bvh};
+  const SurfacePiece local = globally_numbered(controller, surface.piece, surface.has_global_ids);
+  std::vector<std::uint32_t> chosen;
+  if (surface.bvh) {
+    sketch::Scene own;
+    own.add_mesh(local.mesh, surface.bvh);
+    chosen = candidates(own);
+    std::sort(chosen.begin(), chosen.end());
+    chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+  }
+  QueryPiece out{gather_triangles(controller, local, chosen), nullptr};
+  if (out.piece.size() > 0) out.bvh = std::make_shared<const sketch::MeshBvh>(*out.piece.mesh);
   return out;
 }
 

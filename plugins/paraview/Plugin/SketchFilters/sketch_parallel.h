@@ -6,9 +6,13 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <vector>
 
-#include "sketch_vtk_adapter.h"
+#include "sketch/strokes/scene.h"
+#include "sketch_surface_cache.h"
+#include "sketch_surface_piece.h"
 
 class vtkMultiProcessController;
 
@@ -20,6 +24,12 @@ vtkMultiProcessController* parallel_controller();
 /// Sum of `count` over the ranks before this one (0 without a controller).
 std::int64_t exclusive_offset(vtkMultiProcessController* controller, std::int64_t count);
 
+/// A copy of this rank's `local` piece (it shares the mesh) whose triangles are numbered over
+/// the whole surface: without SketchTriangleNumbering's ids (`has_global_ids` false), the
+/// ranks' pieces are numbered in rank order. Collective.
+SurfacePiece globally_numbered(vtkMultiProcessController* controller, const SurfacePiece& local,
+                               bool has_global_ids);
+
 /// The lowest rank whose `has` is true, or -1.
 int first_rank_with(vtkMultiProcessController* controller, bool has);
 
@@ -27,5 +37,19 @@ int first_rank_with(vtkMultiProcessController* controller, bool has);
 /// by global id without duplicates. Every rank gets the same piece.
 SurfacePiece gather_triangles(vtkMultiProcessController* controller, const SurfacePiece& local,
                               const std::vector<std::uint32_t>& chosen);
+
+/// The triangles a query would answer on, with a BVH over them (null when there are none).
+struct QueryPiece {
+  SurfacePiece piece;
+  std::shared_ptr<const sketch::MeshBvh> bvh;
+};
+
+/// What a filter queries. Serially, the cached surface itself (its BVH is not built again).
+/// Under MPI, `candidates` is called with a scene over this rank's cached piece (not when it
+/// has no triangles) and returns the triangles (indices into it) its queries found; those of
+/// every rank are gathered and a BVH is built over them alone. Collective.
+QueryPiece query_piece(
+    vtkMultiProcessController* controller, const CachedSurface& surface,
+    const std::function<std::vector<std::uint32_t>(const sketch::Scene&)>& candidates);
 
 }  // namespace sketchpv

@@ -13,29 +13,24 @@
 #include <exception>
 #include <memory>
 
+#include "sketch/document/exports.h"
 #include "sketch/strokes/curve.h"
 #include "sketch/strokes/curve_fitting.h"
 #include "sketch/strokes/scene.h"
+#include "sketch/strokes/stroke.h"
+#include "sketch_curve_data.h"
 #include "sketch_parallel.h"
-#include "sketch_vtk_adapter.h"
+#include "sketch_surface_cache.h"
 
 vtkStandardNewMacro(vtkSketchCurveOnSurface);
 
 using sketch::Vec3d;
 
-namespace {
-
-/// The surface with what the queries need: a scene over one mesh (ray casts and nearest
-/// points, both through its BVH).
-struct Queries {
-  std::shared_ptr<const sketch::MeshBvh> bvh;
-  sketch::Scene scene;
-  explicit Queries(const sketchpv::SurfacePiece& piece) {
-    if (piece.size() == 0) return;
-    bvh = std::make_shared<const sketch::MeshBvh>(*piece.mesh);
-    scene.add_mesh(piece.mesh, bvh);
-  }
+struct vtkSketchCurveOnSurface::vtkInternals {
+  sketchpv::SurfaceCache surface;
 };
+
+namespace {
 
 struct Settings {
   int mode;
@@ -44,23 +39,24 @@ struct Settings {
   double max_distance;
 };
 
-/// Where point `p` lands: triangle is an index into the piece the queries were built on.
-std::optional<sketch::SurfaceHit> land(const Queries& q, const Settings& s, const Vec3d& p) {
-  if (!q.bvh) return std::nullopt;
+/// Where point `p` lands on the scene's mesh (none when the scene is empty): triangle is an
+/// index into that mesh.
+std::optional<sketch::SurfaceHit> land(const sketch::Scene& q, const Settings& s, const Vec3d& p) {
+  if (q.surface_count() == 0) return std::nullopt;
   std::optional<sketch::SurfaceHit> hit;
   if (s.mode == vtkSketchCurveOnSurface::NEAREST) {
     // libsketch's snap-to-surface: the nearest point through the BVH, normal facing p.
     sketch::SnapOptions options;
     if (s.max_distance > 0) options.max_distance = s.max_distance;
-    if (auto n = q.scene.snap(p, options)) {
+    if (auto n = q.snap(p, options)) {
       hit = n->hit;
       hit->t = n->residual;
     }
   } else {
     const auto filter = sketch::SurfaceFilter::meshes_only();
-    hit = q.scene.intersect({p, s.direction}, filter);
+    hit = q.intersect({p, s.direction}, filter);
     if (s.both_ways) {
-      auto back = q.scene.intersect({p, -s.direction}, filter);
+      auto back = q.intersect({p, -s.direction}, filter);
       if (back && (!hit || back->t < hit->t)) hit = back;
     }
   }
@@ -70,9 +66,22 @@ std::optional<sketch::SurfaceHit> land(const Queries& q, const Settings& s, cons
 
 }  // namespace
 
-vtkSketchCurveOnSurface::vtkSketchCurveOnSurface() {
+vtkSketchCurveOnSurface::vtkSketchCurveOnSurface() : Internals(new vtkInternals) {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+  // libsketch's defaults (Sketch.xml's default_values are generated from the same ones).
+  const sketch::StrokeSettings defaults;
+  this->SmoothingPasses = defaults.smoothing_passes;
+  this->CornerAngle = defaults.corner_angle_deg;
+  this->SamplesPerSegment = sketch::ExportOptions{}.points_per_segment;
+}
+
+vtkSketchCurveOnSurface::~vtkSketchCurveOnSurface() {
+  delete this->Internals;
+}
+
+int vtkSketchCurveOnSurface::GetSurfaceBuilds() {
+  return this->Internals->surface.builds();
 }
 
 int vtkSketchCurveOnSurface::FillInputPortInformation(int, vtkInformation* info) {
@@ -113,49 +122,43 @@ int vtkSketchCurveOnSurface::RequestData(vtkInformation*, vtkInformationVector**
     s.direction = sketch::normalize(s.direction);
   }
 
-  bool has_ids = false;
-  sketchpv::SurfacePiece local;
+  static const sketchpv::CachedSurface no_surface;
+  const sketchpv::CachedSurface* cached = &no_surface;
   try {
-    local = sketchpv::surface_piece(surface, 0, &has_ids);
+    cached = &this->Internals->surface.get(surface);
   } catch (const std::exception& e) {
+    // Go on with no triangles: the other ranks wait for this one in query_piece.
     vtkErrorMacro(<< e.what());
   }
-  sketchpv::SurfacePiece piece;
-  if (controller) {
-    const std::int64_t offset =
-        sketchpv::exclusive_offset(controller, static_cast<std::int64_t>(local.size()));
-    if (!has_ids)
-      for (std::int64_t& id : local.global_ids)
-        id += offset;
-    std::vector<std::uint32_t> chosen;
-    {
-      const Queries own(local);
-      for (const Vec3d& p : points) {
-        // Both directions' hits are candidates: the nearer one is picked after gathering.
-        if (s.mode == DIRECTION && s.both_ways && own.bvh) {
-          const auto filter = sketch::SurfaceFilter::meshes_only();
-          for (const Vec3d& d : {s.direction, -s.direction})
-            if (auto h = own.scene.intersect({p, d}, filter))
-              chosen.push_back(static_cast<std::uint32_t>(h->triangle));
-        } else if (auto h = land(own, s, p)) {
-          chosen.push_back(static_cast<std::uint32_t>(h->triangle));
+  const sketchpv::QueryPiece query =
+      sketchpv::query_piece(controller, *cached, [&](const sketch::Scene& own) {
+        std::vector<std::uint32_t> chosen;
+        for (const Vec3d& p : points) {
+          // Both directions' hits are candidates: the nearer one is picked after gathering.
+          if (s.mode == DIRECTION && s.both_ways) {
+            const auto filter = sketch::SurfaceFilter::meshes_only();
+            for (const Vec3d& d : {s.direction, -s.direction})
+              if (auto h = own.intersect({p, d}, filter))
+                chosen.push_back(static_cast<std::uint32_t>(h->triangle));
+          } else if (auto h = land(own, s, p)) {
+            chosen.push_back(static_cast<std::uint32_t>(h->triangle));
+          }
         }
-      }
-    }
-    std::sort(chosen.begin(), chosen.end());
-    chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
-    piece = sketchpv::gather_triangles(controller, local, chosen);
-  } else {
-    piece = std::move(local);
-  }
+        return chosen;
+      });
 
   // Where each point lands, then pieces: runs of landed points within one polyline.
-  const Queries queries(piece);
+  sketch::Scene scene;
+  if (query.bvh) scene.add_mesh(query.piece.mesh, query.bvh);
   sketch::ProjectedStroke projected;
   for (const Vec3d& p : points)
-    projected.points.push_back(land(queries, s, p));
-  sketchpv::to_global_ids(projected, piece);
-  if (controller && controller->GetLocalProcessId() != 0) return 1;
+    projected.points.push_back(land(scene, s, p));
+  sketchpv::to_global_ids(projected, query.piece);
+  if (controller && controller->GetLocalProcessId() != 0) {
+    // The result is on rank 0; the others give the same arrays without points.
+    sketchpv::empty_curve_outputs(curve_out, hits_out);
+    return 1;
+  }
 
   double tolerance = this->Tolerance;
   if (!(tolerance > 0)) {

@@ -14,7 +14,12 @@
  * Output 0: the fitted curves (arrays as vtkSketchStrokeProjection's, `stroke` = polyline
  * index); output 1: the projected points (sample = point index over all polylines, t = the
  * distance moved, triangle_id, barycentric). Under MPI the ranks' answers are gathered as in
- * vtkSketchStrokeProjection and equal the serial ones; the output is on rank 0.
+ * vtkSketchStrokeProjection and equal the serial ones; the output is on rank 0, and the other
+ * ranks' outputs are empty polydata with the same arrays.
+ *
+ * SmoothingPasses and CornerAngle start at libsketch's StrokeSettings defaults. The surface's
+ * mesh and BVH are kept between executions and built again only when the surface input changes
+ * (SurfaceBuilds counts the builds).
  */
 #pragma once
 
@@ -48,9 +53,12 @@ class SKETCHFILTERS_EXPORT vtkSketchCurveOnSurface : public vtkPolyDataAlgorithm
   vtkSetClampMacro(SamplesPerSegment, int, 1, 1024);
   vtkGetMacro(SamplesPerSegment, int);
 
+  /// How many times this rank converted the surface input and built its BVH.
+  int GetSurfaceBuilds();
+
  protected:
   vtkSketchCurveOnSurface();
-  ~vtkSketchCurveOnSurface() override = default;
+  ~vtkSketchCurveOnSurface() override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -61,11 +69,14 @@ class SKETCHFILTERS_EXPORT vtkSketchCurveOnSurface : public vtkPolyDataAlgorithm
   double MaxDistance = 0;
   double Tolerance = 0;
   double Spacing = 0;
-  int SmoothingPasses = 2;
-  double CornerAngle = 70;
-  int SamplesPerSegment = 8;
+  // The constructor sets these from sketch::StrokeSettings and sketch::ExportOptions.
+  int SmoothingPasses;
+  double CornerAngle;
+  int SamplesPerSegment;
 
  private:
+  struct vtkInternals;
+  vtkInternals* Internals;
   vtkSketchCurveOnSurface(const vtkSketchCurveOnSurface&) = delete;
   void operator=(const vtkSketchCurveOnSurface&) = delete;
 };

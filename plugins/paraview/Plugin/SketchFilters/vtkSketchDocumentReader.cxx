@@ -21,7 +21,7 @@
 #include <fstream>
 
 #include "sketch/document/document.h"
-#include "sketch_vtk_adapter.h"
+#include "sketch_curve_data.h"
 
 vtkStandardNewMacro(vtkSketchDocumentReader);
 
@@ -87,24 +87,34 @@ void planes_to_poly_data(const sketch::Document& doc, double size, vtkPolyData* 
 
 }  // namespace
 
+int vtkSketchDocumentReader::RequestInformation(vtkInformation*, vtkInformationVector**,
+                                                vtkInformationVector* out) {
+  // Every piece executes (else the pipeline leaves pieces above 0 without arrays).
+  for (int i = 0; i < out->GetNumberOfInformationObjects(); ++i)
+    out->GetInformationObject(i)->Set(CAN_HANDLE_PIECE_REQUEST(), 1);
+  return 1;
+}
+
 int vtkSketchDocumentReader::RequestData(vtkInformation*, vtkInformationVector**,
                                          vtkInformationVector* out) {
   vtkPolyData* curves = vtkPolyData::GetData(out, 0);
   vtkPolyData* planes = vtkPolyData::GetData(out, 1);
   vtkInformation* info = out->GetInformationObject(0);
-  if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
-      info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0)
-    return 1;  // the whole document is piece 0
-  if (!this->FileName || !*this->FileName) {
-    vtkErrorMacro("no FileName");
-    return 0;
-  }
+  // The whole document is piece 0; the other pieces have the same arrays, empty.
+  const bool other_piece = info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) &&
+                           info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) > 0;
   sketch::Document doc;
-  try {
-    doc = sketch::load_document(this->FileName);
-  } catch (const std::exception& e) {
-    vtkErrorMacro(<< e.what());
-    return 0;
+  if (!other_piece) {
+    if (!this->FileName || !*this->FileName) {
+      vtkErrorMacro("no FileName");
+      return 0;
+    }
+    try {
+      doc = sketch::load_document(this->FileName);
+    } catch (const std::exception& e) {
+      vtkErrorMacro(<< e.what());
+      return 0;
+    }
   }
   sketchpv::CurveBuilder builder;
   vtkNew<vtkStringArray> cell_label, labels;

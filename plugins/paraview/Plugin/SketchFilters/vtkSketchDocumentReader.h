@@ -8,7 +8,7 @@
  * field data label (one string per stroke), length and color (per stroke).
  * Output 1: the drawing planes as quads (bounded planes at their size, unbounded ones as a
  * square of half size PlaneSize, or sized to the curves when PlaneSize is 0), cell array plane.
- * Produced on piece 0 only.
+ * Produced on piece 0; the other pieces (ranks) get empty polydata with the same arrays.
  */
 #pragma once
 
@@ -35,6 +35,7 @@ class SKETCHFILTERS_EXPORT vtkSketchDocumentReader : public vtkPolyDataAlgorithm
  protected:
   vtkSketchDocumentReader();
   ~vtkSketchDocumentReader() override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* FileName = nullptr;

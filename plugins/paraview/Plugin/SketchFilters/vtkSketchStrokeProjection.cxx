@@ -17,13 +17,19 @@
 #include <vector>
 
 #include "sketch/camera/camera_json.h"
+#include "sketch/document/exports.h"
 #include "sketch/strokes/drawn_stroke.h"
 #include "sketch/strokes/scene.h"
 #include "sketch/strokes/stroke_csv.h"
+#include "sketch_curve_data.h"
 #include "sketch_parallel.h"
-#include "sketch_vtk_adapter.h"
+#include "sketch_surface_cache.h"
 
 vtkStandardNewMacro(vtkSketchStrokeProjection);
+
+struct vtkSketchStrokeProjection::vtkInternals {
+  sketchpv::SurfaceCache surface;
+};
 
 namespace {
 
@@ -36,14 +42,30 @@ void add_scalar(vtkFieldData* fd, const char* name, double value) {
 
 }  // namespace
 
-vtkSketchStrokeProjection::vtkSketchStrokeProjection() {
+vtkSketchStrokeProjection::vtkSketchStrokeProjection() : Internals(new vtkInternals) {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+  // libsketch's defaults (Sketch.xml's default_values are generated from the same ones).
+  const sketch::StrokeSettings defaults;
+  this->Placement = defaults.placement == sketch::Placement::first_hit_depth ? 1 : 0;
+  this->OnMiss = defaults.on_miss == sketch::OnMiss::plane ? 1 : 0;
+  this->TolerancePx = defaults.tolerance_px;
+  this->SpacingPx = defaults.spacing_px;
+  this->SmoothingPasses = defaults.smoothing_passes;
+  this->CornerAngle = defaults.corner_angle_deg;
+  this->DepthJumpPx = defaults.depth_jump_px;
+  this->WidthPx = defaults.width_px;
+  this->SamplesPerSegment = sketch::ExportOptions{}.points_per_segment;
 }
 
 vtkSketchStrokeProjection::~vtkSketchStrokeProjection() {
   this->SetCameraFileName(nullptr);
   this->SetStrokeFileName(nullptr);
+  delete this->Internals;
+}
+
+int vtkSketchStrokeProjection::GetSurfaceBuilds() {
+  return this->Internals->surface.builds();
 }
 
 int vtkSketchStrokeProjection::FillInputPortInformation(int port, vtkInformation* info) {
@@ -113,60 +135,49 @@ int vtkSketchStrokeProjection::RequestData(vtkInformation*, vtkInformationVector
     return 0;
   }
 
-  bool has_ids = false;
-  sketchpv::SurfacePiece local;
+  static const sketchpv::CachedSurface no_surface;
+  const sketchpv::CachedSurface* cached = &no_surface;
   try {
-    local = sketchpv::surface_piece(surface, 0, &has_ids);
+    cached = &this->Internals->surface.get(surface);
   } catch (const std::exception& e) {
+    // Go on with no triangles: the other ranks wait for this one in query_piece.
     vtkErrorMacro(<< e.what());
-    local = {};
   }
-  sketchpv::SurfacePiece piece;
-  if (controller) {
-    // Without SketchTriangleNumbering upstream, pieces are numbered in rank order.
-    const std::int64_t offset =
-        sketchpv::exclusive_offset(controller, static_cast<std::int64_t>(local.size()));
-    if (!has_ids)
-      for (std::int64_t& id : local.global_ids)
-        id += offset;
-    // Each rank's closest hit of every sample ray, gathered: the candidates.
-    std::vector<std::uint32_t> chosen;
-    if (local.size() > 0) {
-      sketch::Scene own;
-      own.add_mesh(local.mesh);
-      const sketch::CameraRays camera(stroke.camera);
-      std::vector<sketch::RayD> rays;
-      for (const sketch::PenSample& p : stroke.samples)
-        rays.push_back(camera.ray(p.x, p.y));
-      std::vector<std::optional<sketch::SurfaceHit>> hits(rays.size());
-      own.intersect_all(rays, hits, sketch::SurfaceFilter::meshes_only());
-      for (const auto& h : hits)
-        if (h) chosen.push_back(static_cast<std::uint32_t>(h->triangle));
-      std::sort(chosen.begin(), chosen.end());
-      chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
-    }
-    piece = sketchpv::gather_triangles(controller, local, chosen);
-  } else {
-    piece = std::move(local);
-  }
+  const sketch::CameraRays camera(stroke.camera);
+  // Each rank's closest hit of every sample ray: the candidates.
+  const sketchpv::QueryPiece query =
+      sketchpv::query_piece(controller, *cached, [&](const sketch::Scene& own) {
+        std::vector<sketch::RayD> rays;
+        for (const sketch::PenSample& p : stroke.samples)
+          rays.push_back(camera.ray(p.x, p.y));
+        std::vector<std::optional<sketch::SurfaceHit>> hits(rays.size());
+        own.intersect_all(rays, hits, sketch::SurfaceFilter::meshes_only());
+        std::vector<std::uint32_t> chosen;
+        for (const auto& h : hits)
+          if (h) chosen.push_back(static_cast<std::uint32_t>(h->triangle));
+        return chosen;
+      });
 
   sketch::Scene scene;
-  if (piece.size() > 0) scene.add_mesh(piece.mesh);
+  if (query.bvh) scene.add_mesh(query.piece.mesh, query.bvh);
   sketch::DrawnStroke drawn = sketch::draw_stroke(scene, std::move(stroke));
-  sketchpv::to_global_ids(drawn.projection, piece);
-  if (controller && controller->GetLocalProcessId() != 0) return 1;  // rank 0 holds the result
-
-  const auto evaluated =
-      sketch::evaluate_curve(drawn.curve, drawn.projection, drawn.width, this->SamplesPerSegment);
-  sketchpv::CurveBuilder builder;
-  builder.add(evaluated, 0);
-  builder.finish(curve_out);
+  sketchpv::to_global_ids(drawn.projection, query.piece);
+  // Rank 0 holds the result; the others the same arrays and field data, without points.
+  if (!controller || controller->GetLocalProcessId() == 0) {
+    sketchpv::CurveBuilder builder;
+    builder.add(
+        sketch::evaluate_curve(drawn.curve, drawn.projection, drawn.width, this->SamplesPerSegment),
+        0);
+    builder.finish(curve_out);
+    sketchpv::hits_to_poly_data(drawn.projection, drawn.stroke.samples, hits_out);
+  } else {
+    sketchpv::empty_curve_outputs(curve_out, hits_out);
+  }
   add_scalar(curve_out->GetFieldData(), "length", drawn.length());
   add_scalar(curve_out->GetFieldData(), "tolerance", drawn.curve.tolerance);
   add_scalar(curve_out->GetFieldData(), "pixel", drawn.curve.pixel);
   add_scalar(curve_out->GetFieldData(), "segments",
              static_cast<double>(drawn.curve.segments.size()));
-  sketchpv::hits_to_poly_data(drawn.projection, drawn.stroke.samples, hits_out);
   add_scalar(hits_out->GetFieldData(), "samples", static_cast<double>(drawn.stroke.samples.size()));
   return 1;
 }

@@ -12,7 +12,12 @@
  * Output 0 is the fitted curve (one polyline per piece), output 1 the projected points (one
  * vertex per placed sample, with triangle_id and barycentric). Under MPI each rank casts
  * against its piece, the ranks' hit triangles are gathered and the stroke is projected again on
- * them (sketch_parallel.h): the result equals the serial one exactly. It is produced on rank 0.
+ * them (sketch_parallel.h): the result equals the serial one exactly. It is produced on rank 0;
+ * the other ranks' outputs are empty polydata with the same arrays and field data.
+ *
+ * The fitting properties start at libsketch's StrokeSettings defaults. The surface's mesh and
+ * BVH are kept between executions and built again only when the surface input changes
+ * (SurfaceBuilds counts the builds).
  */
 #pragma once
 
@@ -66,6 +71,9 @@ class SKETCHFILTERS_EXPORT vtkSketchStrokeProjection : public vtkPolyDataAlgorit
   vtkSetClampMacro(SamplesPerSegment, int, 1, 1024);
   vtkGetMacro(SamplesPerSegment, int);
 
+  /// How many times this rank converted the surface input and built its BVH.
+  int GetSurfaceBuilds();
+
  protected:
   vtkSketchStrokeProjection();
   ~vtkSketchStrokeProjection() override;
@@ -83,17 +91,20 @@ class SKETCHFILTERS_EXPORT vtkSketchStrokeProjection : public vtkPolyDataAlgorit
   double ViewportSize[2] = {300, 300};
   char* CameraFileName = nullptr;
   char* StrokeFileName = nullptr;
-  int Placement = 0;
-  int OnMiss = 0;
-  double TolerancePx = 0.5;
-  double SpacingPx = 2;
-  int SmoothingPasses = 2;
-  double CornerAngle = 70;
-  double DepthJumpPx = 4;
-  double WidthPx = 3;
-  int SamplesPerSegment = 8;
+  // The constructor sets these from sketch::StrokeSettings and sketch::ExportOptions.
+  int Placement;
+  int OnMiss;
+  double TolerancePx;
+  double SpacingPx;
+  int SmoothingPasses;
+  double CornerAngle;
+  double DepthJumpPx;
+  double WidthPx;
+  int SamplesPerSegment;
 
  private:
+  struct vtkInternals;
+  vtkInternals* Internals;
   vtkSketchStrokeProjection(const vtkSketchStrokeProjection&) = delete;
   void operator=(const vtkSketchStrokeProjection&) = delete;
 };

@@ -1,7 +1,6 @@
 #include "vtkSketchTriangleNumbering.h"
 
 #include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataSet.h>
@@ -16,7 +15,8 @@
 #include <vector>
 
 #include "sketch_parallel.h"
-#include "sketch_vtk_adapter.h"
+#include "sketch_surface_piece.h"
+#include "sketch_vtk/mesh_adapter.h"
 
 vtkStandardNewMacro(vtkSketchTriangleNumbering);
 
@@ -27,13 +27,10 @@ std::vector<std::int64_t> triangles_per_cell(vtkDataSet* data) {
   std::vector<std::int64_t> counts(static_cast<std::size_t>(data->GetNumberOfCells()), 0);
   if (auto* poly = vtkPolyData::SafeDownCast(data)) {
     vtkIdType cell = poly->GetNumberOfVerts() + poly->GetNumberOfLines();
-    for (vtkCellArray* cells : {poly->GetPolys(), poly->GetStrips()}) {
-      if (!cells) continue;
-      auto it = vtk::TakeSmartPointer(cells->NewIterator());
-      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-        counts[static_cast<std::size_t>(cell++)] =
-            sketchpv::fan_triangles(it->GetCurrentCell()->GetNumberOfIds());
-    }
+    for (vtkCellArray* cells : {poly->GetPolys(), poly->GetStrips()})
+      sketch_vtk::for_each_cell(cells, [&](vtkIdType n, const vtkIdType*) {
+        counts[static_cast<std::size_t>(cell++)] = sketch_vtk::fan_triangles(n);
+      });
     return counts;
   }
   vtkNew<vtkIdList> points;
@@ -42,7 +39,7 @@ std::vector<std::int64_t> triangles_per_cell(vtkDataSet* data) {
     if (type == VTK_TRIANGLE || type == VTK_QUAD || type == VTK_POLYGON ||
         type == VTK_TRIANGLE_STRIP) {
       data->GetCellPoints(c, points);
-      counts[static_cast<std::size_t>(c)] = sketchpv::fan_triangles(points->GetNumberOfIds());
+      counts[static_cast<std::size_t>(c)] = sketch_vtk::fan_triangles(points->GetNumberOfIds());
     }
   }
   return counts;

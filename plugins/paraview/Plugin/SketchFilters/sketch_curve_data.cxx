@@ -1,10 +1,8 @@
-#include "sketch_vtk_adapter.h"
+#include "sketch_curve_data.h"
 
 #include <vtkCellArray.h>
-#include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
 #include <vtkDataSet.h>
-#include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkIdTypeArray.h>
 #include <vtkIntArray.h>
@@ -14,107 +12,11 @@
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 
-#include <algorithm>
-#include <array>
 #include <numeric>
-#include <stdexcept>
+
+#include "sketch_vtk/mesh_adapter.h"
 
 namespace sketchpv {
-namespace {
-
-template <typename Fn>
-void for_each_cell(vtkCellArray* cells, Fn&& fn) {
-  if (!cells) return;
-  auto it = vtk::TakeSmartPointer(cells->NewIterator());
-  for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell()) {
-    vtkIdType n;
-    const vtkIdType* pts;
-    it->GetCurrentCell(n, pts);
-    fn(n, pts);
-  }
-}
-
-/// Sorts the triangles of `piece` by global id (stable), keeping each triangle's vertex order.
-void sort_by_global_id(SurfacePiece& piece) {
-  std::vector<std::size_t> order(piece.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return piece.global_ids[a] < piece.global_ids[b];
-  });
-  std::vector<std::array<std::uint32_t, 3>> triangles(order.size());
-  std::vector<std::int64_t> ids(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    triangles[i] = piece.mesh->triangles[order[i]];
-    ids[i] = piece.global_ids[order[i]];
-  }
-  piece.mesh->triangles = std::move(triangles);
-  piece.global_ids = std::move(ids);
-}
-
-}  // namespace
-
-vtkPolyData* surface_of(vtkDataObject* input, vtkPolyData* scratch) {
-  if (auto* poly = vtkPolyData::SafeDownCast(input)) return poly;
-  auto* data = vtkDataSet::SafeDownCast(input);
-  if (!data) {
-    if (input) throw std::runtime_error("the surface must be a dataset (merge blocks first)");
-    return nullptr;
-  }
-  vtkNew<vtkDataSetSurfaceFilter> surface;
-  surface->SetInputData(data);
-  surface->Update();
-  scratch->ShallowCopy(surface->GetOutput());
-  return scratch;
-}
-
-SurfacePiece surface_piece(vtkDataObject* input, std::int64_t offset, bool* has_global_ids) {
-  vtkNew<vtkPolyData> scratch;
-  vtkPolyData* poly = surface_of(input, scratch);
-  SurfacePiece piece;
-  if (has_global_ids) *has_global_ids = false;
-  if (!poly || !poly->GetPoints()) return piece;
-  sketch::TriangleMesh& mesh = *piece.mesh;
-  vtkPoints* points = poly->GetPoints();
-  // Read in double and recentred, so a georeferenced dataset keeps its precision.
-  std::vector<sketch::Vec3d> world(static_cast<std::size_t>(points->GetNumberOfPoints()));
-  for (vtkIdType i = 0; i < points->GetNumberOfPoints(); ++i) {
-    double p[3];
-    points->GetPoint(i, p);
-    world[static_cast<std::size_t>(i)] = {p[0], p[1], p[2]};
-  }
-  sketch::set_world_positions(mesh, world);
-  vtkDataArray* first = poly->GetCellData()->GetArray(kFirstTriangleArray);
-  if (has_global_ids) *has_global_ids = first != nullptr;
-  // vtkPolyData numbers its cells verts, lines, polys, strips.
-  vtkIdType cell = poly->GetNumberOfVerts() + poly->GetNumberOfLines();
-  std::int64_t local = 0;
-  std::vector<std::uint32_t> ids;
-  auto add = [&](vtkIdType n, const vtkIdType* pts, bool strip) {
-    const std::int64_t count = fan_triangles(n);
-    const std::int64_t base =
-        first ? static_cast<std::int64_t>(first->GetTuple1(cell)) : offset + local;
-    if (strip) {
-      for (vtkIdType i = 2; i < n; ++i) {
-        // Alternate the winding so every strip triangle faces the same way.
-        const auto a = static_cast<std::uint32_t>(pts[i - 2]);
-        const auto b = static_cast<std::uint32_t>(pts[i - 1]);
-        const auto c = static_cast<std::uint32_t>(pts[i]);
-        mesh.triangles.push_back(i % 2 == 0 ? std::array{a, b, c} : std::array{b, a, c});
-      }
-    } else if (count > 0) {
-      ids.assign(pts, pts + n);
-      mesh.add_polygon(ids.data(), ids.size());
-    }
-    for (std::int64_t k = 0; k < count; ++k)
-      piece.global_ids.push_back(base + k);
-    local += count;
-    ++cell;
-  };
-  for_each_cell(poly->GetPolys(), [&](vtkIdType n, const vtkIdType* p) { add(n, p, false); });
-  for_each_cell(poly->GetStrips(), [&](vtkIdType n, const vtkIdType* p) { add(n, p, true); });
-  if (first) sort_by_global_id(piece);
-  return piece;
-}
 
 std::vector<sketch::PenSample> samples_from_polyline(vtkDataSet* stroke) {
   std::vector<sketch::PenSample> samples;
@@ -123,7 +25,7 @@ std::vector<sketch::PenSample> samples_from_polyline(vtkDataSet* stroke) {
   auto* poly = vtkPolyData::SafeDownCast(stroke);
   if (poly && poly->GetNumberOfLines() > 0) {
     bool done = false;
-    for_each_cell(poly->GetLines(), [&](vtkIdType n, const vtkIdType* p) {
+    sketch_vtk::for_each_cell(poly->GetLines(), [&](vtkIdType n, const vtkIdType* p) {
       if (!done) order.assign(p, p + n);
       done = true;
     });
@@ -156,7 +58,7 @@ std::vector<std::vector<sketch::Vec3d>> polylines_of(vtkDataSet* input) {
   };
   auto* poly = vtkPolyData::SafeDownCast(input);
   if (poly && poly->GetNumberOfLines() > 0) {
-    for_each_cell(poly->GetLines(), [&](vtkIdType n, const vtkIdType* p) {
+    sketch_vtk::for_each_cell(poly->GetLines(), [&](vtkIdType n, const vtkIdType* p) {
       std::vector<sketch::Vec3d> line;
       for (vtkIdType i = 0; i < n; ++i)
         line.push_back(point(p[i]));
@@ -168,12 +70,6 @@ std::vector<std::vector<sketch::Vec3d>> polylines_of(vtkDataSet* input) {
       lines.back().push_back(point(i));
   }
   return lines;
-}
-
-void to_global_ids(sketch::ProjectedStroke& projected, const SurfacePiece& piece) {
-  for (auto& h : projected.points)
-    if (h && h->triangle >= 0 && static_cast<std::size_t>(h->triangle) < piece.size())
-      h->triangle = piece.global_ids[static_cast<std::size_t>(h->triangle)];
 }
 
 namespace {
@@ -290,6 +186,11 @@ void CurveBuilder::finish(vtkPolyData* out) {
   out->GetCellData()->AddArray(a_->cell_stroke);
   a_ = std::make_unique<Arrays>();
   a_->points->SetDataTypeToDouble();
+}
+
+void empty_curve_outputs(vtkPolyData* curves, vtkPolyData* hits) {
+  CurveBuilder().finish(curves);
+  hits_to_poly_data({}, {}, hits);
 }
 
 }  // namespace sketchpv
