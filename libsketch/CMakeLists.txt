@@ -28,13 +28,14 @@ target_sources(sketch PRIVATE
   src/camera/camera_json.cpp
   src/camera/camera_moves.cpp
 )
-# mesh: triangle meshes and our readers of PLY, OBJ and OFF; content hashes of mesh files.
+# mesh: triangle meshes and our readers of PLY, OBJ, OFF and STL; content hashes of mesh files.
 target_sources(sketch PRIVATE
   src/mesh/content_hash.cpp
   src/mesh/mesh.cpp
   src/mesh/obj_file.cpp
   src/mesh/off_file.cpp
   src/mesh/ply_file.cpp
+  src/mesh/stl_file.cpp
 )
 # strokes: strokes into 3D curves: the scene, projection, resampling, smoothing, fitting, snapping.
 target_sources(sketch PRIVATE

@@ -8,7 +8,6 @@
 #include <vtkGenericDataObjectReader.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
-#include <vtkSTLReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
@@ -19,6 +18,7 @@
 #include "common/vtk_mesh_adapter.h"
 #include "sketch/mesh/obj_file.h"
 #include "sketch/mesh/ply_file.h"
+#include "sketch/mesh/stl_file.h"
 
 namespace sketch::app {
 namespace {
@@ -105,21 +105,19 @@ LoadedMesh load_mesh(const std::string& path, const CancelToken* cancel) {
   }
   const std::string ext = lower_extension(path);
   LoadedMesh loaded;
-  // PLY, OBJ and OFF go through libsketch's readers, which keep the file's precision (double
-  // coordinates survive); the others through VTK's.
+  // PLY, OBJ, OFF and STL go through libsketch's readers, which keep the file's precision
+  // (double coordinates survive) and stop at once when cancelled; VTP and VTK through VTK's.
   if (ext == ".off") {
     loaded.mesh = read_off_file(path, cancel);
   } else if (ext == ".ply") {
     loaded.mesh = read_ply_file(path, cancel);
   } else if (ext == ".obj") {
     loaded.mesh = read_obj_file(path, cancel);
+  } else if (ext == ".stl") {
+    loaded.mesh = read_stl_file(path, cancel);
   } else {
     vtkSmartPointer<vtkAlgorithm> reader;
-    if (ext == ".stl") {
-      auto r = vtkSmartPointer<vtkSTLReader>::New();
-      r->SetFileName(path.c_str());
-      reader = r;
-    } else if (ext == ".vtp") {
+    if (ext == ".vtp") {
       auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
       r->SetFileName(path.c_str());
       reader = r;
@@ -140,7 +138,7 @@ LoadedMesh load_mesh(const std::string& path, const CancelToken* cancel) {
   throw_if_cancelled(cancel);
   if (loaded.mesh.triangles.empty()) throw MeshFileError(path + ": the file holds no triangles");
   try {
-    loaded.report = validate_mesh(loaded.mesh);
+    loaded.report = validate_mesh(loaded.mesh, cancel);
   } catch (const std::runtime_error& e) {
     throw MeshFileError(path + ": " + e.what());
   }

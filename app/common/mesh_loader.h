@@ -1,5 +1,5 @@
-// Loading meshes from files: PLY, OBJ and OFF with libsketch's own readers (in the file's
-// precision), STL, VTP and legacy VTK through VTK's readers.
+// Loading meshes from files: PLY, OBJ, OFF and STL with libsketch's own readers (in the file's
+// precision), VTP and legacy VTK through VTK's readers.
 #pragma once
 
 #include <string>

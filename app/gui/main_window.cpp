@@ -280,6 +280,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     event->ignore();
     return;
   }
+  // A load still running is of no use now: cancelled, it ends within milliseconds (waiting
+  // for it to finish could take seconds with a large scan).
+  jobs_->cancel_all();
   jobs_->wait();
   files_->remove_recovery();
   event->accept();

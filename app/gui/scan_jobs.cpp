@@ -26,8 +26,20 @@ ScanJobs::ScanJobs(QStatusBar* status_bar)
 }
 
 ScanJobs::~ScanJobs() {
-  cancel();  // quitting: a load still running is of no use any more
+  queue_.clear();  // quitting: no load is of use any more, nor are the callers still there
+  cancel();
   wait();
+}
+
+void ScanJobs::cancel_all() {
+  std::vector<Pending> queued = std::move(queue_);
+  queue_.clear();
+  cancel();
+  for (Pending& p : queued) {
+    ScanJobResult cancelled;
+    cancelled.cancelled = true;
+    p.done(std::move(cancelled));
+  }
 }
 
 void ScanJobs::cancel() {

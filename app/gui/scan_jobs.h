@@ -39,6 +39,9 @@ class ScanJobs : public QObject {
   void wait();
   /// What Cancel does: the running job stops within milliseconds (its result says cancelled).
   void cancel();
+  /// Closing the window: cancels the running job and every queued one (their `done` is called
+  /// at once with a cancelled result), so that wait() returns within milliseconds.
+  void cancel_all();
 
  private:
   void start_next();

@@ -154,6 +154,36 @@ class LoadingTest : public QObject {
     QVERIFY(!cancel->isVisible());
   }
 
+  /// Closing the window while a 2M-triangle mesh loads (and another waits its turn) cancels
+  /// both instead of waiting for them: their results say cancelled, nothing was added, and the
+  /// window is closed when close() returns.
+  void closingCancelsTheLoads() {
+    auto w = open_sphere();
+    bool first_done = false, first_cancelled = false, second_done = false, second_cancelled = false;
+    w->jobs().load({big_}, [&](ScanJobResult r) {
+      first_done = true;
+      first_cancelled = r.cancelled;
+    });
+    w->jobs().load({big_}, [&](ScanJobResult r) {
+      second_done = true;
+      second_cancelled = r.cancelled;
+    });
+    QVERIFY(w->jobs().busy());
+    QTest::qWait(50);  // the first load under way
+    QVERIFY2(w->jobs().busy(), "the load ended before the window could be closed");
+    QElapsedTimer clock;
+    clock.start();
+    QVERIFY(w->close());
+    qInfo("close() returned %lld ms after it was called, the load running", clock.elapsed());
+    QVERIFY(!w->isVisible());
+    QVERIFY(!w->jobs().busy());
+    QVERIFY(first_done);
+    QVERIFY2(first_cancelled, "the running load was waited for, not cancelled");
+    QVERIFY(second_done);
+    QVERIFY2(second_cancelled, "the queued load was started, not cancelled");
+    QCOMPARE(w->session().scans().size(), std::size_t{1});  // the sphere alone
+  }
+
   void loadErrorsSayWhatIsWrong() {
     auto w = open_sphere();
     QSignalSpy messages(&w->files(), &DocumentFiles::message);

@@ -9,6 +9,7 @@ add_executable(sketch_unit_tests
   off_file_test.cpp
   plane_test.cpp
   ply_file_test.cpp
+  stl_file_test.cpp
   triangle_test.cpp
   wide_bvh_test.cpp
 )

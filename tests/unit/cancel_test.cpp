@@ -7,12 +7,17 @@
 #include <sstream>
 #include <string>
 
+#include <vector>
+
 #include "grid_mesh_files.h"
-#include "sketch/cancel.h"
+#include "sketch/bvh/bvh_builder.h"
 #include "sketch/bvh/mesh_bvh.h"
+#include "sketch/cancel.h"
 #include "sketch/mesh/obj_file.h"
 #include "sketch/mesh/off_file.h"
 #include "sketch/mesh/ply_file.h"
+#include "sketch/mesh/stl_file.h"
+#include "stl_test_writer.h"
 
 namespace sketch {
 namespace {
@@ -76,12 +81,115 @@ TEST(Cancel, EveryReaderStopsHalfway) {
     std::istringstream in(off);
     return read_off(in, "grid.off", c);
   });
+  const auto soup =
+      testing::stl_soup(read_ply_buffer(grid_mesh_text(kGrid, GridFormat::kBinaryPly), "grid.ply"));
+  const std::string binary_stl = testing::binary_stl(soup), ascii_stl = testing::ascii_stl(soup);
+  expect_stops_halfway("binary STL",
+                       [&](const CancelToken* c) { return read_stl_buffer(binary_stl, "g", c); });
+  expect_stops_halfway("ASCII STL",
+                       [&](const CancelToken* c) { return read_stl_buffer(ascii_stl, "g", c); });
+  // One poll every 65536 triangles at least, also when they all merge into three vertices.
+  const std::vector<testing::StlTriangle> same(400000, soup[0]);
+  CountingToken repeated;
+  read_stl_buffer(testing::binary_stl(same), "same.stl", &repeated);
+  EXPECT_GE(repeated.polls(), long(1 + same.size() / 65536));
+  const std::string path = ::testing::TempDir() + "sketch_cancel_test.stl";
+  testing::write_file(path, binary_stl);
+  expect_stops_halfway("STL file", [&](const CancelToken* c) { return read_stl_file(path, c); });
+  std::filesystem::remove(path);
+}
+
+// The stretches after the reading proper poll too: the checks of validate_mesh and the storing
+// of the positions, every 65536 items of their passes, and they stop at the poll that says so.
+TEST(Cancel, ValidationAndPositionsPollThroughout) {
+  const TriangleMesh mesh =
+      read_ply_buffer(grid_mesh_text(kGrid, GridFormat::kBinaryPly), "grid.ply");
+  const std::size_t t = mesh.triangle_count(), v = mesh.positions.size();
+  CountingToken whole;
+  validate_mesh(mesh, &whole);
+  // The poll at the start, then one every 65536 items of its two passes over the triangles and
+  // one over the vertices.
+  EXPECT_EQ(whole.polls(), long(1 + (2 * t + v) / 65536));
+  for (long k = 1; k <= whole.polls(); ++k) {
+    CountingToken stop(k);
+    EXPECT_THROW(validate_mesh(mesh, &stop), Cancelled) << "poll " << k;
+    EXPECT_EQ(stop.polls(), k);
+  }
+  std::vector<Vec3d> world(v);
+  for (std::size_t i = 0; i < v; ++i)
+    world[i] = mesh.world_position(i);
+  TriangleMesh stored;
+  CountingToken positions;
+  set_world_positions(stored, world, &positions);
+  EXPECT_EQ(positions.polls(), long(2 * v / 65536));  // the bounds, then the stores
+  CountingToken stop(positions.polls());
+  EXPECT_THROW(set_world_positions(stored, world, &stop), Cancelled);
+}
+
+/// How many nodes of `bvh` have at least `n` primitives below them (the nodes the build polls
+/// at): leaves count theirs, inner nodes the sum of their children's.
+std::size_t nodes_with_at_least(const Bvh& bvh, std::size_t n) {
+  std::size_t found = 0;
+  auto count = [&](auto&& self, std::uint32_t i) -> std::size_t {
+    const BvhNode& node = bvh.nodes[i];
+    const std::size_t below =
+        node.is_leaf() ? node.count : self(self, node.first) + self(self, node.first + 1);
+    if (below >= n) ++found;
+    return below;
+  };
+  count(count, 0);
+  return found;
+}
+
+// The build over boxes polls all through: while it makes the references, at every node of 4096
+// primitives or more, and while it copies the finished tree out (the nodes into an array of
+// their size, the primitive order): each of those loops every 65536 items.
+TEST(Cancel, BvhBuildPollsFromStartToEnd) {
+  const TriangleMesh mesh = read_ply_buffer(grid_mesh_text(300, GridFormat::kBinaryPly), "grid");
+  std::vector<BBox> boxes;
+  std::vector<Vec3f> centers;
+  for (std::size_t k = 0; k < mesh.triangle_count(); ++k) {
+    boxes.push_back(mesh.triangle_bounds(k));
+    centers.push_back(boxes.back().center());
+  }
+  const std::size_t n = boxes.size();
+  auto per_65536 = [](std::size_t items) { return long((items + 65535) / 65536); };
+  SahConfig serial;
+  serial.threads = 1;
+  CountingToken whole;
+  const Bvh bvh = build_sah(boxes, centers, serial, &whole);
+  const long expected = per_65536(n)                            // the references
+                        + long(nodes_with_at_least(bvh, 4096))  // the nodes
+                        + per_65536(bvh.nodes.size())           // the nodes' copy
+                        + per_65536(n);                         // the primitive order
+  EXPECT_EQ(whole.polls(), expected);
+  // Told to stop at any poll, the serial build stops right there.
+  for (long k = 1; k <= whole.polls(); ++k) {
+    CountingToken stop(k);
+    EXPECT_THROW(build_sah(boxes, centers, serial, &stop), Cancelled) << "poll " << k;
+    EXPECT_EQ(stop.polls(), k) << "poll " << k;
+  }
+  // In parallel the last poll comes as late: in the copy of the primitive order.
+  SahConfig parallel;
+  parallel.threads = 0;
+  CountingToken all;
+  const Bvh same = build_sah(boxes, centers, parallel, &all);
+  EXPECT_EQ(same.nodes.size(), bvh.nodes.size());
+  EXPECT_EQ(same.primitive_indices, bvh.primitive_indices);
+  CountingToken last(all.polls());
+  EXPECT_THROW(build_sah(boxes, centers, parallel, &last), Cancelled);
 }
 
 TEST(Cancel, PlyFilesStopHalfway) {
   const std::string path = ::testing::TempDir() + "sketch_cancel_test.ply";
-  testing::write_file(path, grid_mesh_text(kGrid, GridFormat::kBinaryPly));
+  const std::string text = grid_mesh_text(kGrid, GridFormat::kBinaryPly);
+  testing::write_file(path, text);
   expect_stops_halfway("PLY file", [&](const CancelToken* c) { return read_ply_file(path, c); });
+  // Faulting the mapped file in polls too (8 MiB at a time) before the parsing does.
+  CountingToken file, buffer;
+  read_ply_file(path, &file);
+  read_ply_buffer(text, path, &buffer);
+  EXPECT_GE(file.polls(), buffer.polls() + 1);
   std::filesystem::remove(path);
 }
 

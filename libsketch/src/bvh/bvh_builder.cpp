@@ -31,6 +31,9 @@ constexpr int kScanChunks = 16;
 // Nodes at least this big poll the cancel token before they are split: the work between two
 // polls is then a subtree below it or one node's binning, a few milliseconds at most.
 constexpr std::uint32_t kCancelPollNode = 4096;
+// The serial loops over all primitives or nodes (the references at the start, the copies of
+// the finished tree at the end) poll once every this many items: about a millisecond each.
+constexpr std::size_t kCancelPollItems = 65536;
 
 bool usable_box(const BBox& b) {
   return !b.empty() && is_finite(b.lower) && is_finite(b.upper);
@@ -38,12 +41,24 @@ bool usable_box(const BBox& b) {
 
 }  // namespace
 
-PrimRefs make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers) {
+namespace {
+
+/// make_refs, polling `cancel` as it goes.
+PrimRefs polled_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers,
+                     const CancelToken* cancel) {
   PrimRefs refs;
   refs.reserve(boxes.size());
-  for (std::uint32_t i = 0; i < boxes.size(); ++i)
+  for (std::uint32_t i = 0; i < boxes.size(); ++i) {
+    if (i % kCancelPollItems == 0) throw_if_cancelled(cancel);
     if (usable_box(boxes[i]) && is_finite(centers[i])) refs.push_back({boxes[i], centers[i], i});
+  }
   return refs;
+}
+
+}  // namespace
+
+PrimRefs make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers) {
+  return polled_refs(boxes, centers, nullptr);
 }
 
 namespace {
@@ -125,16 +140,24 @@ class Builder {
     Nodes l(1), r(1);
     tbb::parallel_invoke([&] { build(l, 0, begin, mid, depth + 1, sides[0]); },
                          [&] { build(r, 0, mid, end, depth + 1, sides[1]); });
+    out.reserve(out.size() + l.size() + r.size() - 2);
     append(out, left, l);
     append(out, left + 1, r);
   }
 
-  static void append(Nodes& out, std::uint32_t slot, Nodes& part) {
+  /// Appends `part` (a subtree built on its own, root first) to `out` with its inner indices
+  /// shifted, its root into out[slot]. The subtrees near the root hold nearly the whole tree:
+  /// the copy polls the token as it goes.
+  void append(Nodes& out, std::uint32_t slot, Nodes& part) const {
     const auto base = static_cast<std::uint32_t>(out.size());
-    for (BvhNode& n : part)
-      if (!n.is_leaf()) n.first = base + n.first - 1;  // local index 1 lands on `base`
+    for (std::size_t begin = 0; begin < part.size(); begin += kCancelPollItems) {
+      throw_if_cancelled(cancel_);
+      const std::size_t end = std::min(part.size(), begin + kCancelPollItems);
+      for (std::size_t i = begin; i < end; ++i)
+        if (!part[i].is_leaf()) part[i].first = base + part[i].first - 1;  // 1 lands on `base`
+      out.insert(out.end(), part.begin() + std::max<std::size_t>(begin, 1), part.begin() + end);
+    }
     out[slot] = part[0];
-    out.insert(out.end(), part.begin() + 1, part.end());
   }
 
   Bounds bounds(std::uint32_t begin, std::uint32_t end) const {
@@ -183,10 +206,25 @@ Bvh build_tree(PrimRefs refs, int threads, const CancelToken* cancel, Decide&& d
     tbb::task_arena arena(threads);
     arena.execute([&] { run(true); });
   }
-  bvh.nodes.shrink_to_fit();
+  // The final copies, polling as they go: the nodes into an array of their size (what
+  // shrink_to_fit would do in one go), the primitive order out of the references.
+  if (bvh.nodes.capacity() > bvh.nodes.size()) {
+    decltype(bvh.nodes) fitted;
+    fitted.reserve(bvh.nodes.size());
+    for (std::size_t begin = 0; begin < bvh.nodes.size(); begin += kCancelPollItems) {
+      throw_if_cancelled(cancel);
+      const std::size_t end = std::min(bvh.nodes.size(), begin + kCancelPollItems);
+      fitted.insert(fitted.end(), bvh.nodes.begin() + begin, bvh.nodes.begin() + end);
+    }
+    bvh.nodes = std::move(fitted);
+  }
   bvh.primitive_indices.resize(refs.size());
-  for (std::size_t i = 0; i < refs.size(); ++i)
-    bvh.primitive_indices[i] = refs[i].index;
+  for (std::size_t begin = 0; begin < refs.size(); begin += kCancelPollItems) {
+    throw_if_cancelled(cancel);
+    const std::size_t end = std::min(refs.size(), begin + kCancelPollItems);
+    for (std::size_t i = begin; i < end; ++i)
+      bvh.primitive_indices[i] = refs[i].index;
+  }
   return bvh;
 }
 
@@ -291,12 +329,12 @@ Bvh build_sah_refs(PrimRefs refs, const SahConfig& config, const CancelToken* ca
 
 Bvh build_median(std::span<const BBox> boxes, std::span<const Vec3f> centers,
                  const MedianConfig& config, const CancelToken* cancel) {
-  return detail::build_median_refs(detail::make_refs(boxes, centers), config, cancel);
+  return detail::build_median_refs(detail::polled_refs(boxes, centers, cancel), config, cancel);
 }
 
 Bvh build_sah(std::span<const BBox> boxes, std::span<const Vec3f> centers, const SahConfig& config,
               const CancelToken* cancel) {
-  return detail::build_sah_refs(detail::make_refs(boxes, centers), config, cancel);
+  return detail::build_sah_refs(detail::polled_refs(boxes, centers, cancel), config, cancel);
 }
 
 }  // namespace sketch

@@ -35,9 +35,12 @@ Vec3d choose_origin(const WorldBounds& bounds) {
   return {round_to(c.x), round_to(c.y), round_to(c.z)};
 }
 
-void set_world_positions(TriangleMesh& mesh, std::span<const Vec3d> world) {
+void set_world_positions(TriangleMesh& mesh, std::span<const Vec3d> world,
+                         const CancelToken* cancel) {
+  CancelPoll poll(cancel);
   WorldBounds b;
   for (std::size_t i = 0; i < world.size(); ++i) {
+    poll.tick();
     const Vec3d& p = world[i];
     if (!is_finite(p)) continue;
     if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) > kMaxCoordinate) {
@@ -49,9 +52,14 @@ void set_world_positions(TriangleMesh& mesh, std::span<const Vec3d> world) {
     b.grow(p);
   }
   mesh.origin = b.empty() ? Vec3d{} : choose_origin(b);
-  mesh.positions.resize(world.size());
-  for (std::size_t i = 0; i < world.size(); ++i)
-    mesh.positions[i] = Vec3f(world[i] - mesh.origin);
+  // Appended rather than resized and overwritten: the fresh pages are then touched between
+  // polls, not all at once (tens of milliseconds for millions of vertices).
+  mesh.positions.clear();
+  mesh.positions.reserve(world.size());
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    poll.tick();
+    mesh.positions.push_back(Vec3f(world[i] - mesh.origin));
+  }
 }
 
 BBox TriangleMesh::triangle_bounds(std::size_t k) const {
@@ -78,11 +86,14 @@ bool triangle_usable(const TriangleMesh& mesh, std::size_t k) {
   return dot(n, n) > 0;
 }
 
-MeshReport validate_mesh(const TriangleMesh& mesh) {
+MeshReport validate_mesh(const TriangleMesh& mesh, const CancelToken* cancel) {
+  throw_if_cancelled(cancel);
+  CancelPoll poll(cancel);
   MeshReport r;
   const std::size_t nv = mesh.positions.size();
   std::vector<bool> used(nv, false);
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+    poll.tick();
     for (std::uint32_t i : mesh.triangles[k]) {
       if (i >= nv) {
         std::ostringstream msg;
@@ -94,10 +105,12 @@ MeshReport validate_mesh(const TriangleMesh& mesh) {
     }
   }
   for (std::size_t i = 0; i < nv; ++i) {
+    poll.tick();
     if (!is_finite(mesh.positions[i])) ++r.non_finite_vertices;
     if (!used[i]) ++r.unused_vertices;
   }
   for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
+    poll.tick();
     bool finite = true;
     for (std::uint32_t i : mesh.triangles[k])
       finite = finite && is_finite(mesh.positions[i]);

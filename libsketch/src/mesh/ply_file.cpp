@@ -57,6 +57,25 @@ Vec3d origin_for_bounds(const Vec3d& lower, const Vec3d& upper, const std::strin
   return corners.origin;
 }
 
+#if SKETCH_PLY_MMAP
+/// Faults the mapped file in ahead of parsing (which then never waits on a page), 8 MiB at a
+/// time with a cancel poll between pieces: what MAP_POPULATE did, but cancellable (a whole
+/// populate of a large file took ~85 ms with no poll). Without MADV_POPULATE_READ (Linux 5.14)
+/// or when it fails, the parser faults the pages in as it reads them.
+void prefault(char* map, std::size_t size, const CancelToken* cancel) {
+  constexpr std::size_t kPiece = std::size_t{8} << 20;  // a multiple of any page size
+  for (std::size_t done = 0; done < size; done += kPiece) {
+    throw_if_cancelled(cancel);
+#ifdef MADV_POPULATE_READ
+    if (::madvise(map + done, std::min(kPiece, size - done), MADV_POPULATE_READ) != 0) return;
+#else
+    (void)map;
+    return;
+#endif
+  }
+}
+#endif
+
 // ---- Binary body
 
 template <bool Swap>
@@ -532,19 +551,15 @@ TriangleMesh read_ply_file(const std::string& path, const CancelToken* cancel) {
   if (std::filesystem::is_directory(path, ec))
     throw MeshFileError(path + ": is a directory, not a mesh file");
 #if SKETCH_PLY_MMAP
-  // A regular file is mapped (read-only, prefaulted): no copy, and its pages come from the
-  // page cache as they are. (A file truncated by someone else while we read it would fault.)
+  // A regular file is mapped (read-only): no copy, and its pages come from the page cache as
+  // they are. (A file truncated by someone else while we read it would fault.)
   if (const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC); fd >= 0) {
     struct stat st {};
     void* map = MAP_FAILED;
     std::size_t size = 0;
     if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
       size = static_cast<std::size_t>(st.st_size);
-      int flags = MAP_PRIVATE;
-#ifdef MAP_POPULATE
-      flags |= MAP_POPULATE;
-#endif
-      map = ::mmap(nullptr, size, PROT_READ, flags, fd, 0);
+      map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
     }
     ::close(fd);
     if (map != MAP_FAILED) {
@@ -553,6 +568,7 @@ TriangleMesh read_ply_file(const std::string& path, const CancelToken* cancel) {
         std::size_t n;
         ~Unmap() { ::munmap(p, n); }
       } unmap{map, size};
+      prefault(static_cast<char*>(map), size, cancel);
       return read_ply_buffer(std::string_view(static_cast<const char*>(map), size), path, cancel);
     }
   }

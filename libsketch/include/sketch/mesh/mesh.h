@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sketch/cancel.h"
 #include "sketch/geometry/bbox.h"
 #include "sketch/geometry/vec.h"
 
@@ -51,8 +52,10 @@ Vec3d choose_origin(const WorldBounds& bounds);
 /// Sets mesh.positions from world positions: mesh.origin = choose_origin(their bounds), and
 /// each position is stored as the float nearest to (world - origin), computed in double.
 /// Non-finite vertices stay non-finite. Throws std::range_error when a finite vertex is farther
-/// than kMaxCoordinate from the world origin.
-void set_world_positions(TriangleMesh& mesh, std::span<const Vec3d> world);
+/// than kMaxCoordinate from the world origin. `cancel` (optional) is polled every 65536
+/// vertices of each pass.
+void set_world_positions(TriangleMesh& mesh, std::span<const Vec3d> world,
+                         const CancelToken* cancel = nullptr);
 
 /// What mesh validation found. Triangles are never removed (that would renumber them, and
 /// triangle ids are part of the contract); bad ones are skipped by the BVH and never hit.
@@ -66,8 +69,9 @@ struct MeshReport {
 };
 
 /// Throws std::runtime_error when an index is out of range (the mesh is unusable); otherwise
-/// reports what the BVH will skip.
-MeshReport validate_mesh(const TriangleMesh& mesh);
+/// reports what the BVH will skip. `cancel` (optional) is polled at the start and every 65536
+/// vertices and triangles of each pass; Cancelled is thrown when it asks to stop.
+MeshReport validate_mesh(const TriangleMesh& mesh, const CancelToken* cancel = nullptr);
 
 /// True for a triangle that can be hit: finite vertices, three distinct indices, nonzero area.
 bool triangle_usable(const TriangleMesh& mesh, std::size_t k);
