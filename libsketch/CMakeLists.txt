@@ -4,6 +4,11 @@ include(CMakePackageConfigHelpers)
 
 # The sources, one folder a concept; include/sketch/<concept>/ holds the same concepts' headers.
 add_library(sketch)
+# io: what every reader shares: the one parse-error type and the one number parser.
+target_sources(sketch PRIVATE
+  src/io/number_text.cpp
+  src/io/parse_error.cpp
+)
 # geometry: vectors, boxes, rays, triangles, planes and affine transforms.
 target_sources(sketch PRIVATE
   src/geometry/affine_transform.cpp

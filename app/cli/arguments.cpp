@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "sketch/io/number_text.h"
+
 namespace sketch::cli {
 
 Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& options,
@@ -48,14 +50,8 @@ namespace {
 
 /// The whole of `text` as a finite number, or nothing.
 std::optional<double> finite_number(const std::string& text) {
-  std::size_t used = 0;
   double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v)) return std::nullopt;
+  if (read_number(text, v) != NumberText::ok || !std::isfinite(v)) return std::nullopt;
   return v;
 }
 

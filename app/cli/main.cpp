@@ -74,10 +74,7 @@ int main(int argc, char** argv) {
   } catch (const sketch::cli::UsageError& e) {
     std::fprintf(stderr, "sketch3d-cli %s: %s\n", command.c_str(), e.what());
     return 2;
-  } catch (const sketch::MeshFileError& e) {
-    std::fprintf(stderr, "sketch3d-cli %s: %s\n", command.c_str(), e.what());
-    return 2;
-  } catch (const sketch::DocumentError& e) {
+  } catch (const sketch::ParseError& e) {  // every reader's bad input: meshes, documents, ...
     std::fprintf(stderr, "sketch3d-cli %s: %s\n", command.c_str(), e.what());
     return 2;
   } catch (const std::exception& e) {

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "cli/arguments.h"
+#include "sketch/io/number_text.h"
+#include "sketch/io/parse_error.h"
 #include "sketch/mesh/mesh.h"
 
 namespace sketch::cli {
@@ -23,17 +25,14 @@ std::vector<RayD> read_rays(std::istream& in, const std::string& name) {
     int count = 0;
     std::string word;
     auto fail = [&](const std::string& what) {
-      throw UsageError(name + ":" + std::to_string(number) + ": " + what);
+      throw ParseError::at_line(name, number, what);
     };
     while (fields >> word) {
       if (count == 6) fail("more than six numbers (expected 'ox oy oz dx dy dz')");
-      std::size_t used = 0;
-      try {
-        v[count] = std::stod(word, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != word.size()) fail("'" + word + "' is not a number");
+      const NumberText read = read_number(word, v[count]);
+      if (read == NumberText::too_large)
+        fail("'" + word + "' is too large (coordinates must be within +-1e38)");
+      if (read != NumberText::ok) fail("'" + word + "' is not a number");
       if (!std::isfinite(v[count])) fail("'" + word + "' is not finite");
       if (std::abs(v[count]) > kMaxCoordinate)
         fail("'" + word + "' is too large (coordinates must be within +-1e38)");
@@ -50,7 +49,7 @@ std::vector<RayD> read_rays(std::istream& in, const std::string& name) {
 std::vector<RayD> read_rays_file(const std::string& path) {
   if (path == "-") return read_rays(std::cin, "<stdin>");
   std::ifstream in(path);
-  if (!in) throw UsageError(path + ": cannot open file");
+  if (!in) throw ParseError(path, "cannot open file");
   return read_rays(in, path);
 }
 

@@ -64,7 +64,7 @@ vtkSmartPointer<vtkPolyData> run_reader(vtkAlgorithm* reader, const std::string&
     if (pos != std::string::npos) why = why.substr(pos + 3);
     while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back())))
       why.pop_back();
-    throw MeshFileError(path + ": " + why);
+    throw MeshFileError(path, why);
   }
   if (auto* poly = vtkPolyData::SafeDownCast(data)) return poly;
   vtkNew<vtkDataSetSurfaceFilter> surface;  // e.g. an unstructured grid in a legacy .vtk file
@@ -97,11 +97,11 @@ LoadedMesh load_mesh(const std::string& path, const CancelToken* cancel) {
   {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
-      throw MeshFileError(path + ": is a directory, not a mesh file");
+      throw MeshFileError(path, "is a directory, not a mesh file");
     std::ifstream probe(path, std::ios::binary);
-    if (!probe) throw MeshFileError(path + ": cannot open file");
+    if (!probe) throw MeshFileError(path, "cannot open file");
     if (probe.peek() == std::ifstream::traits_type::eof())
-      throw MeshFileError(path + ": file is empty");
+      throw MeshFileError(path, "file is empty");
   }
   const std::string ext = lower_extension(path);
   LoadedMesh loaded;
@@ -126,21 +126,21 @@ LoadedMesh load_mesh(const std::string& path, const CancelToken* cancel) {
       r->SetFileName(path.c_str());
       reader = r;
     } else {
-      throw MeshFileError(path + ": unknown mesh format '" + ext +
+      throw MeshFileError(path, "unknown mesh format '" + ext +
                           "' (supported: " + supported_mesh_extensions() + ")");
     }
     try {
       loaded.mesh = to_triangle_mesh(run_reader(reader, path, cancel));
     } catch (const std::range_error& e) {
-      throw MeshFileError(path + ": " + e.what());
+      throw MeshFileError(path, e.what());
     }
   }
   throw_if_cancelled(cancel);
-  if (loaded.mesh.triangles.empty()) throw MeshFileError(path + ": the file holds no triangles");
+  if (loaded.mesh.triangles.empty()) throw MeshFileError(path, "the file holds no triangles");
   try {
     loaded.report = validate_mesh(loaded.mesh, cancel);
   } catch (const std::runtime_error& e) {
-    throw MeshFileError(path + ": " + e.what());
+    throw MeshFileError(path, e.what());
   }
   return loaded;
 }

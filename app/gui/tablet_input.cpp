@@ -169,7 +169,7 @@ bool TabletInput::replay_file(const QString& path, PlaybackSpeed speed) {
   HidRecording rec;
   try {
     rec = read_hid_recording_file(path.toStdString());
-  } catch (const TabletError& e) {
+  } catch (const ParseError& e) {
     return fail(tr("Cannot replay: %1").arg(QString::fromUtf8(e.what())));
   }
   return replay(std::move(rec), speed, QFileInfo(path).fileName());

@@ -22,6 +22,9 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 get_property(tablet_sources GLOBAL PROPERTY SKETCH_TABLET_SOURCES)
+# What every reader shares: the parse-error type and the number parser.
+set(io_sources ${CMAKE_SOURCE_DIR}/libsketch/src/io/parse_error.cpp
+  ${CMAKE_SOURCE_DIR}/libsketch/src/io/number_text.cpp)
 set(seed_dir ${CMAKE_CURRENT_BINARY_DIR}/seeds)
 
 add_executable(fuzz_make_seeds make_seeds.cpp)
@@ -30,7 +33,7 @@ add_test(NAME fuzz_seeds COMMAND fuzz_make_seeds ${CMAKE_SOURCE_DIR}/tests/data/
 set_tests_properties(fuzz_seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)
 
 foreach(target descriptor decoder recording)
-  add_executable(fuzz_${target} ${target}_fuzz.cpp ${tablet_sources})
+  add_executable(fuzz_${target} ${target}_fuzz.cpp ${tablet_sources} ${io_sources})
   target_include_directories(fuzz_${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
   target_compile_options(fuzz_${target} PRIVATE -g -O1 -fno-omit-frame-pointer
     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
@@ -63,7 +66,7 @@ foreach(format ply obj off)
     set(source text_mesh_fuzz.cpp)
   endif()
   add_executable(${target} ${source} ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/${format}_file.cpp
-    ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/mesh.cpp)
+    ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/mesh.cpp ${io_sources})
   string(TOUPPER ${format} upper)
   target_compile_definitions(${target} PRIVATE SKETCH_FUZZ_${upper})
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
@@ -102,7 +105,7 @@ set(fuzz_stroke_csv_sources stroke_csv_fuzz.cpp ${src}/strokes/stroke_csv.cpp
 set(fuzz_ray_file_sources ray_file_fuzz.cpp ${CMAKE_SOURCE_DIR}/app/cli/ray_file.cpp)
 foreach(name document camera stroke_csv ray_file)
   set(target fuzz_${name})
-  add_executable(${target} ${${target}_sources})
+  add_executable(${target} ${${target}_sources} ${io_sources})
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include ${src}
     ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)

@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   sketch::Camera camera;
   try {
     camera = sketch::camera_from_json(text, "fuzz.json");
-  } catch (const std::invalid_argument&) {
+  } catch (const sketch::ParseError&) {
     return 0;
   }
   check_camera(camera);
@@ -23,7 +23,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   sketch::Camera again;
   try {
     again = sketch::camera_from_json(saved, "saved.json");
-  } catch (const std::invalid_argument& e) {
+  } catch (const sketch::ParseError& e) {
     std::fprintf(stderr, "a saved camera does not load: %s\n%s", e.what(), saved.c_str());
     FUZZ_CHECK(!"saved camera loads");
   }

@@ -4,6 +4,7 @@ add_executable(sketch_unit_tests
   camera_test.cpp
   cancel_test.cpp
   closest_point_test.cpp
+  io_test.cpp
   mesh_test.cpp
   obj_file_test.cpp
   off_file_test.cpp

@@ -50,6 +50,8 @@ inline constexpr float kPacketSpreadCos = 0.99939f;
 /// sign of the direction on every axis (so the same near and far planes), and directions within
 /// the packet's spread?
 inline bool same_packet(const Ray& a, const Ray& b) {
+  // Bit for bit on purpose (0 and -0 differ): Vec3f is three floats with no padding.
+  // NOLINTNEXTLINE(bugprone-suspicious-memory-comparison)
   if (std::memcmp(&a.origin, &b.origin, sizeof a.origin) != 0) return false;
   for (int k = 0; k < 3; ++k)
     if (std::signbit(a.direction[k]) != std::signbit(b.direction[k])) return false;

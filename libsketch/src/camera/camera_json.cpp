@@ -53,13 +53,13 @@ Camera camera_from_json(const std::string& text, const std::string& source) {
   try {
     return camera_from_value(parse_limited(text), "");
   } catch (const ShapeError& e) {
-    throw std::invalid_argument(source + ": " + e.what());
+    throw parse_error(source, e);
   }
 }
 
 Camera read_camera_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path + ": cannot read the camera file");
+  if (!in) throw ParseError(path, "cannot read the camera file");
   std::ostringstream text;
   text << in.rdbuf();
   return camera_from_json(text.str(), path);

@@ -13,18 +13,18 @@ using detail::folder_of;
 Document load_document(const std::filesystem::path& path) {
   const std::string name = path.string();
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw DocumentError(name + ": no such file");
-  if (std::filesystem::is_directory(path, ec)) throw DocumentError(name + ": is a directory");
+  if (!std::filesystem::exists(path, ec)) throw DocumentError(name, "no such file");
+  if (std::filesystem::is_directory(path, ec)) throw DocumentError(name, "is a directory");
   const auto size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxDocumentBytes)
-    throw DocumentError(name + ": " + std::to_string(size) + " bytes is larger than the limit of " +
-                        std::to_string(kMaxDocumentBytes));
+    throw DocumentError(name, std::to_string(size) + " bytes is larger than the limit of " +
+                                  std::to_string(kMaxDocumentBytes));
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw DocumentError(name + ": cannot read the file");
+  if (!in) throw DocumentError(name, "cannot read the file");
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw DocumentError(name + ": reading failed");
-  if (text.str().empty()) throw DocumentError(name + ": the file is empty");
+  if (in.bad()) throw DocumentError(name, "reading failed");
+  if (text.str().empty()) throw DocumentError(name, "the file is empty");
   return document_from_json(text.str(), name, folder_of(path));
 }
 
@@ -33,7 +33,10 @@ void save_document(const Document& document, const std::filesystem::path& path) 
   try {
     detail::write_file_atomically(path, text);
   } catch (const std::runtime_error& e) {
-    throw DocumentError(e.what());
+    // write_file_atomically says "<path>: <what failed>: <reason>"; keep the file apart.
+    const std::string name = path.string(), what = e.what();
+    const bool named = what.rfind(name + ": ", 0) == 0;
+    throw DocumentError(name, named ? what.substr(name.size() + 2) : what);
   }
 }
 
@@ -55,10 +58,15 @@ std::vector<std::string> check_mesh_files(const Document& document) {
       warnings.push_back(which + ": " + e.what());
       continue;
     }
-    if (now != m.hash)
-      warnings.push_back(which + ": the file changed since the document was saved (content hash " +
-                         now + ", recorded " + m.hash +
-                         "); points attached to it may no longer lie on it");
+    if (now != m.hash) {
+      std::string warning = which;
+      warning += ": the file changed since the document was saved (content hash ";
+      warning += now;
+      warning += ", recorded ";
+      warning += m.hash;
+      warning += "); points attached to it may no longer lie on it";
+      warnings.push_back(std::move(warning));
+    }
   }
   return warnings;
 }

@@ -412,9 +412,9 @@ Document document_from_json(const std::string& text, const std::string& name,
                                         static_cast<int>(doc.meshes.size()), doc.surface_count()));
     return doc;
   } catch (const ShapeError& e) {
-    throw DocumentError(name + ": " + e.what());
+    throw parse_error(name, e);
   } catch (const Json::exception& e) {
-    throw DocumentError(name + ": " + e.what());
+    throw ParseError(name, e.what());
   }
 }
 

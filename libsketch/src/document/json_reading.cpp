@@ -5,8 +5,11 @@
 
 namespace sketch::json_reading {
 
-void fail(const std::string& place, const std::string& what) {
-  throw ShapeError(place.empty() ? what : place + ": " + what);
+void fail(const std::string& place, const std::string& what) { throw ShapeError(place, what); }
+
+ParseError parse_error(const std::string& name, const ShapeError& e) {
+  if (e.place().empty()) return ParseError(name, e.message());
+  return ParseError::at_json(name, e.place(), e.message());
 }
 
 std::string kind_of(const Json& j) {

@@ -8,16 +8,30 @@
 #include <string>
 
 #include "sketch/geometry/vec.h"
+#include "sketch/io/parse_error.h"
 
 namespace sketch::json_reading {
 
 using Json = nlohmann::json;
 
-/// "PLACE: WHAT"; the document code adds the file name.
+/// "PLACE: WHAT"; the document and camera code turn it into a ParseError naming the file.
 class ShapeError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  ShapeError(std::string place, std::string what)
+      : std::runtime_error(place.empty() ? what : place + ": " + what),
+        place_(std::move(place)),
+        what_(std::move(what)) {}
+  explicit ShapeError(std::string what) : ShapeError("", std::move(what)) {}
+  const std::string& place() const { return place_; }  ///< "strokes[2].width", "" for the whole
+  const std::string& message() const { return what_; }
+
+ private:
+  std::string place_;
+  std::string what_;
 };
+
+/// The ParseError for a ShapeError in the file `name`.
+ParseError parse_error(const std::string& name, const ShapeError& e);
 
 [[noreturn]] void fail(const std::string& place, const std::string& what);
 /// "a number", "a string", "an array", ... for messages.

@@ -1,6 +1,5 @@
 #include "sketch/mesh/obj_file.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -9,6 +8,8 @@
 #include <string_view>
 #include <utility>
 #include <vector>
+
+#include "sketch/io/number_text.h"
 
 namespace sketch {
 namespace {
@@ -66,9 +67,7 @@ class ObjStatements {
   std::size_t lines_read() const { return number_; }
 
   [[noreturn]] void fail_at(std::size_t line, const std::string& what) const {
-    std::ostringstream msg;
-    msg << name_ << ":" << line << ": " << what;
-    throw MeshFileError(msg.str());
+    throw ParseError::at_line(name_, line, what);
   }
   [[noreturn]] void fail(std::string_view token, const std::string& what) const {
     fail_at(line_of(token.data()), what);
@@ -118,11 +117,7 @@ std::string quoted(std::string_view token) {
 /// The whole token as a number (a leading '+' allowed, as some exporters write it).
 template <typename T>
 bool parse_number(std::string_view s, T& value) {
-  if (s.size() > 1 && s[0] == '+' && s[1] != '-' && s[1] != '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  const char* end = s.data() + s.size();
-  auto [p, ec] = std::from_chars(s.data(), end, value);
-  return ec == std::errc() && p == end;
+  return read_number(s, value) == NumberText::ok;
 }
 
 /// Parses one face corner, "v", "v/vt", "v//vn" or "v/vt/vn", into its vertex index; the
@@ -255,7 +250,7 @@ TriangleMesh read_obj(std::istream& in, const std::string& name, const CancelTok
 
 TriangleMesh read_obj_file(const std::string& path, const CancelToken* cancel) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeshFileError(path + ": cannot open file");
+  if (!in) throw ParseError(path, "cannot open file");
   return read_obj(in, path, cancel);
 }
 

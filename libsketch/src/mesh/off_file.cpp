@@ -1,11 +1,12 @@
 #include "sketch/mesh/off_file.h"
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string_view>
 #include <vector>
+
+#include "sketch/io/number_text.h"
 
 namespace sketch {
 namespace {
@@ -37,9 +38,7 @@ class OffLines {
   }
 
   [[noreturn]] void fail(const std::string& what) const {
-    std::ostringstream msg;
-    msg << name_ << ":" << number_ << ": " << what;
-    throw MeshFileError(msg.str());
+    throw ParseError::at_line(name_, number_, what);
   }
   void require(bool ok, const std::string& what) const {
     if (!ok) fail(what);
@@ -54,9 +53,7 @@ class OffLines {
 
 template <typename T>
 bool parse(std::string_view s, T& value) {
-  const char* end = s.data() + s.size();
-  auto [p, ec] = std::from_chars(s.data(), end, value);
-  return ec == std::errc() && p == end;
+  return read_number(s, value) == NumberText::ok;
 }
 
 }  // namespace
@@ -127,7 +124,7 @@ TriangleMesh read_off(std::istream& in, const std::string& name, const CancelTok
 
 TriangleMesh read_off_file(const std::string& path, const CancelToken* cancel) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeshFileError(path + ": cannot open file");
+  if (!in) throw ParseError(path, "cannot open file");
   return read_off(in, path, cancel);
 }
 

@@ -19,6 +19,7 @@
 
 #include "ply_header.h"
 #include "ply_number.h"
+#include "sketch/io/number_text.h"
 
 #if __has_include(<sys/mman.h>) && __has_include(<unistd.h>)
 #include <fcntl.h>
@@ -42,7 +43,7 @@ void store_world_positions(TriangleMesh& mesh, std::span<const Vec3d> world,
   try {
     set_world_positions(mesh, world);
   } catch (const std::range_error& e) {
-    throw MeshFileError(name + ": " + e.what());
+    throw MeshFileError(name, e.what());
   }
 }
 
@@ -111,8 +112,8 @@ class BinaryBody {
 
   [[noreturn]] void truncated(const Element& e, std::uint64_t item, const Property& prop,
                               const std::string& detail = "") const {
-    throw MeshFileError(name_ + ": file ends at byte " + std::to_string(end_ - begin_) +
-                        " inside " + item_name(e, item) + " (property '" + prop.name + "'" +
+    throw ParseError::ends_at(name_, static_cast<std::uint64_t>(end_ - begin_),
+                              "inside " + item_name(e, item) + " (property '" + prop.name + "'" +
                         detail + ")");
   }
 
@@ -347,7 +348,7 @@ class BinaryBody {
 };
 
 // ---- ASCII body: one item per line (as VTK reads it; blank lines are skipped), values
-// separated by spaces or tabs, parsed with std::from_chars.
+// separated by spaces or tabs, each read with read_number (sketch/io/number_text.h).
 
 class AsciiBody {
  public:
@@ -451,19 +452,18 @@ class AsciiBody {
       if (!prop.list) {
         const std::string_view t = token(e, item, prop);
         double v = 0;
-        const std::errc ec = ply::parse_double(t, v);
+        const NumberText read = read_number(t, v);
         if (is_axis(prop.role)) {
-          if (ec == std::errc::result_out_of_range ||
-              (ec == std::errc() && beyond_max_coordinate(v)))
+          if (read == NumberText::too_large || (read == NumberText::ok && beyond_max_coordinate(v)))
             fail(too_far(e, item, prop, printable(t)));
           xyz[axis_of(prop.role)] = v;
         }
-        if (ec == std::errc::invalid_argument) not_a_number(e, item, prop, t);
+        if (read == NumberText::not_a_number) not_a_number(e, item, prop, t);
         continue;
       }
       const std::string_view t = token(e, item, prop);
       std::int64_t count = 0;
-      if (ply::parse_token(t, count) != std::errc())
+      if (read_number(t, count) != NumberText::ok)
         fail(item_name(e, item) + ": list count '" + printable(t) + "' of '" + prop.name +
              "' is not an integer");
       if (count < 0) fail(negative_count(e, item, prop, count));
@@ -479,14 +479,14 @@ class AsciiBody {
         const std::string_view it = token(e, item, prop);
         if (prop.role == Role::kIndices) {
           std::int64_t index = 0;
-          if (ply::parse_token(it, index) != std::errc())
+          if (read_number(it, index) != NumberText::ok)
             fail(item_name(e, item) + ": vertex index '" + printable(it) + "' is not an integer");
           if (index < 0 || static_cast<std::uint64_t>(index) >= vertex_count_)
             fail(bad_index(e, item, index, vertex_count_));
           indices_.push_back(static_cast<std::uint32_t>(index));
         } else {
           double v = 0;
-          if (ply::parse_double(it, v) == std::errc::invalid_argument)
+          if (read_number(it, v) == NumberText::not_a_number)
             not_a_number(e, item, prop, it);
         }
       }
@@ -542,14 +542,14 @@ TriangleMesh read_ply(std::istream& in, const std::string& name, const CancelTok
     throw_if_cancelled(cancel);
     bytes.append(chunk, static_cast<std::size_t>(in.gcount()));
   }
-  if (in.bad()) throw MeshFileError(name + ": read error");
+  if (in.bad()) throw MeshFileError(name, "read error");
   return read_ply_buffer(bytes, name, cancel);
 }
 
 TriangleMesh read_ply_file(const std::string& path, const CancelToken* cancel) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    throw MeshFileError(path + ": is a directory, not a mesh file");
+    throw MeshFileError(path, "is a directory, not a mesh file");
 #if SKETCH_PLY_MMAP
   // A regular file is mapped (read-only): no copy, and its pages come from the page cache as
   // they are. (A file truncated by someone else while we read it would fault.)
@@ -575,13 +575,13 @@ TriangleMesh read_ply_file(const std::string& path, const CancelToken* cancel) {
 #endif
   if (!std::filesystem::is_regular_file(path, ec)) {  // a pipe, say: no size to ask for
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw MeshFileError(path + ": cannot open file");
+    if (!in) throw MeshFileError(path, "cannot open file");
     return read_ply(in, path, cancel);
   }
   std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw MeshFileError(path + ": cannot open file");
+  if (!in) throw MeshFileError(path, "cannot open file");
   const std::streamoff size = in.tellg();
-  if (size < 0) throw MeshFileError(path + ": cannot tell the file's size");
+  if (size < 0) throw MeshFileError(path, "cannot tell the file's size");
   // One buffer for the whole file, left uninitialised (the read fills it).
   std::unique_ptr<char[]> buffer(new char[static_cast<std::size_t>(size) + 1]);
   in.seekg(0);
@@ -589,7 +589,7 @@ TriangleMesh read_ply_file(const std::string& path, const CancelToken* cancel) {
   for (std::streamoff done = 0; done < size; done += kPiece) {
     throw_if_cancelled(cancel);
     if (!in.read(buffer.get() + done, std::min(kPiece, size - done)))
-      throw MeshFileError(path + ": read error");
+      throw MeshFileError(path, "read error");
   }
   return read_ply_buffer(std::string_view(buffer.get(), static_cast<std::size_t>(size)), path,
                          cancel);

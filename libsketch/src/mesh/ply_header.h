@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "ply_number.h"
+#include "sketch/io/number_text.h"
 #include "sketch/mesh/mesh.h"
 #include "sketch/mesh/mesh_file_error.h"
 
@@ -72,11 +73,11 @@ inline std::string printable(std::string_view s) {
 
 [[noreturn]] inline void fail_at_line(const std::string& name, std::size_t line,
                                       const std::string& what) {
-  throw MeshFileError(name + ":" + std::to_string(line) + ": " + what);
+  throw ParseError::at_line(name, line, what);
 }
 [[noreturn]] inline void fail_at_byte(const std::string& name, std::size_t byte,
                                       const std::string& what) {
-  throw MeshFileError(name + ": byte " + std::to_string(byte) + ": " + what);
+  throw ParseError::at_byte(name, byte, what);
 }
 
 /// "face 17 of 200"
@@ -206,7 +207,7 @@ inline Header parse_header_lines(std::string_view bytes, const std::string& name
       Element e;
       e.name = std::string(words[1]);
       e.line = line;
-      if (ply::parse_token(words[2], e.count) != std::errc())
+      if (read_number(words[2], e.count) != NumberText::ok)
         fail_at_line(
             name, line,
             "element count '" + printable(words[2]) + "' is not a non-negative 64-bit integer");

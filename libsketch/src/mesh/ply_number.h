@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <charconv>
 #include <cstdint>
 #include <cstring>
 #include <optional>
@@ -160,48 +159,6 @@ inline std::int64_t load_integer(Type t, const char* p) {
     else
       return static_cast<std::int64_t>(v);
   });
-}
-
-// ---- ASCII tokens: the whole token must be the number (std::from_chars, so "nan" and "inf"
-// are numbers too); one leading '+' is allowed. Returns std::errc() on success,
-// std::errc::result_out_of_range for a number too large for T, std::errc::invalid_argument
-// otherwise.
-
-template <typename T>
-inline std::errc parse_token(std::string_view s, T& value) {
-  if (s.size() > 1 && s[0] == '+' && s[1] != '-') s.remove_prefix(1);
-  const char* end = s.data() + s.size();
-  const auto [p, ec] = std::from_chars(s.data(), end, value);
-  if (p != end) return std::errc::invalid_argument;
-  return ec;
-}
-
-/// parse_token for a double, except that a number too small for a double reads as (signed)
-/// zero, as strtod would give: only numbers too large are std::errc::result_out_of_range.
-inline std::errc parse_double(std::string_view s, double& value) {
-  const std::errc ec = parse_token(s, value);
-  if (ec != std::errc::result_out_of_range) return ec;
-  // The token is a well-formed decimal number: find the power of ten of its first nonzero
-  // digit, then add the exponent.
-  const bool negative = !s.empty() && s[0] == '-';
-  const std::size_t e = std::min(s.find_first_of("eE"), s.size());
-  const std::string_view mantissa = s.substr(0, e);
-  const std::size_t point = std::min(mantissa.find('.'), mantissa.size());
-  const std::size_t first = mantissa.find_first_of("123456789");
-  if (first == std::string_view::npos) return ec;  // cannot happen: zero is in range
-  long long power = first < point ? static_cast<long long>(point - first) - 1
-                                  : static_cast<long long>(point) - static_cast<long long>(first);
-  if (e < s.size()) {
-    std::string_view exponent = s.substr(e + 1);
-    if (!exponent.empty() && exponent[0] == '+') exponent.remove_prefix(1);
-    long long x = 0;
-    const auto [p, xec] = std::from_chars(exponent.data(), exponent.data() + exponent.size(), x);
-    if (xec == std::errc::result_out_of_range) x = exponent[0] == '-' ? -(1LL << 62) : 1LL << 62;
-    power = x < 0 ? std::max(power + x, -(1LL << 62)) : std::min(power + x, 1LL << 62);
-  }
-  if (power >= 0) return ec;
-  value = negative ? -0.0 : 0.0;
-  return std::errc();
 }
 
 }  // namespace sketch::ply

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <bit>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -18,6 +17,7 @@
 #include <vector>
 
 #include "sketch/bvh/huge_page_allocator.h"
+#include "sketch/io/number_text.h"
 
 namespace sketch {
 namespace {
@@ -151,7 +151,7 @@ class StlMesh {
     try {
       set_world_positions(mesh_, merger_.world(), cancel_);
     } catch (const std::range_error& e) {  // not expected: coordinates are checked as read
-      throw MeshFileError(name + ": " + e.what());
+      throw MeshFileError(name, e.what());
     }
     return std::move(mesh_);
   }
@@ -182,14 +182,14 @@ TriangleMesh read_binary(std::string_view bytes, const std::string& name,
   const std::uint64_t expected = kBodyOffset + kRecordBytes * count;
   if (bytes.size() < expected) {
     const std::uint64_t item = (bytes.size() - kBodyOffset) / kRecordBytes;
-    throw MeshFileError(name + ": file ends at byte " + std::to_string(bytes.size()) +
-                        " inside triangle " + std::to_string(item) + " of " +
+    throw ParseError::ends_at(name, bytes.size(),
+                              "inside triangle " + std::to_string(item) + " of " +
                         std::to_string(count) + " (a binary STL of " + std::to_string(count) +
                         " triangles has " + std::to_string(expected) + " bytes)");
   }
   if (bytes.size() > expected)
-    throw MeshFileError(name + ": byte " + std::to_string(kHeaderBytes) +
-                        ": the triangle count says " + std::to_string(count) +
+    throw ParseError::at_byte(name, kHeaderBytes,
+                              "the triangle count says " + std::to_string(count) +
                         " triangles, which take " + std::to_string(expected) +
                         " bytes, but the file has " + std::to_string(bytes.size()) +
                         " (and it is not ASCII STL: it does not start with 'solid' as text)");
@@ -204,7 +204,7 @@ TriangleMesh read_binary(std::string_view bytes, const std::string& name,
         const std::size_t at = record + 12 + 12 * j + 4 * a;  // after the normal
         const double v = load_float_le(bytes.data() + at);
         if (beyond_max_coordinate(v))
-          throw MeshFileError(name + ": byte " + std::to_string(at) + ": triangle " +
+          throw ParseError::at_byte(name, at, "triangle " +
                               std::to_string(k) + " of " + std::to_string(count) + ", vertex " +
                               std::to_string(j + 1) + ": " + too_large(v));
         corners[j][a] = v;
@@ -260,11 +260,10 @@ class StlLines {
   std::string_view word(std::size_t i) const { return words_[i]; }
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw MeshFileError(name_ + ":" + std::to_string(number_) + ": " + what);
+    throw ParseError::at_line(name_, number_, what);
   }
   [[noreturn]] void fail_at_end(const std::string& expected) const {
-    throw MeshFileError(name_ + ":" + std::to_string(number_) + ": the file ends where " +
-                        expected + " was expected");
+    throw ParseError::at_line(name_, number_, "the file ends where " + expected + " was expected");
   }
 
   /// Reads the next line and checks that it is `words` (e.g. "outer loop"), nothing more.
@@ -297,15 +296,9 @@ enum class Number { kOk, kMalformed, kTooLarge };
 /// A coordinate: a decimal number (a leading '+' allowed), nan or inf. A finite number beyond
 /// kMaxCoordinate (or beyond double) is kTooLarge.
 Number parse_coordinate(std::string_view s, double& v) {
-  if (!s.empty() && s[0] == '+') s.remove_prefix(1);
-  const char* end = s.data() + s.size();
-  const auto [p, ec] = std::from_chars(s.data(), end, v);
-  if (p != end) return Number::kMalformed;
-  if (ec == std::errc::result_out_of_range) {
-    v = std::strtod(std::string(s).c_str(), nullptr);  // +-HUGE_VAL, or an underflow's 0
-    return std::isinf(v) ? Number::kTooLarge : Number::kOk;
-  }
-  if (ec != std::errc()) return Number::kMalformed;
+  const NumberText read = read_number(s, v);
+  if (read == NumberText::not_a_number) return Number::kMalformed;
+  if (read == NumberText::too_large) return Number::kTooLarge;
   return beyond_max_coordinate(v) ? Number::kTooLarge : Number::kOk;
 }
 
@@ -379,16 +372,16 @@ bool looks_ascii(std::string_view bytes) {
 TriangleMesh read_stl_buffer(std::string_view bytes, const std::string& name,
                              const CancelToken* cancel) {
   throw_if_cancelled(cancel);
-  if (bytes.empty()) throw MeshFileError(name + ": file is empty");
+  if (bytes.empty()) throw MeshFileError(name, "file is empty");
   // Binary by its size first: many binary files' headers start with "solid".
   if (bytes.size() >= kBodyOffset &&
       bytes.size() - kBodyOffset == kRecordBytes * std::uint64_t{load_uint32_le(bytes.data() + 80)})
     return read_binary(bytes, name, cancel);
   if (looks_ascii(bytes)) return read_ascii(bytes, name, cancel);
   if (bytes.size() < kBodyOffset)
-    throw MeshFileError(name + ": file ends at byte " + std::to_string(bytes.size()) +
-                        " inside the 84-byte header of a binary STL (and it is not ASCII STL: " +
-                        "it does not start with 'solid')");
+    throw ParseError::ends_at(name, bytes.size(),
+                              "inside the 84-byte header of a binary STL (and it is not ASCII "
+                              "STL: it does not start with 'solid')");
   return read_binary(bytes, name, cancel);
 }
 
@@ -396,9 +389,9 @@ TriangleMesh read_stl_file(const std::string& path, const CancelToken* cancel) {
   throw_if_cancelled(cancel);
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
-    throw MeshFileError(path + ": is a directory, not a mesh file");
+    throw MeshFileError(path, "is a directory, not a mesh file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw MeshFileError(path + ": cannot open file");
+  if (!in) throw MeshFileError(path, "cannot open file");
   // Read piece by piece into one growing buffer: a regular file's size is known up front, a
   // pipe's is not.
   std::string bytes;
@@ -410,7 +403,7 @@ TriangleMesh read_stl_file(const std::string& path, const CancelToken* cancel) {
     throw_if_cancelled(cancel);
     bytes.append(piece.get(), static_cast<std::size_t>(in.gcount()));
   }
-  if (in.bad()) throw MeshFileError(path + ": read error");
+  if (in.bad()) throw MeshFileError(path, "read error");
   return read_stl_buffer(bytes, path, cancel);
 }
 

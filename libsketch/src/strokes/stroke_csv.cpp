@@ -1,12 +1,12 @@
 #include "sketch/strokes/stroke_csv.h"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "sketch/io/number_text.h"
 #include "sketch/strokes/stroke.h"
 
 namespace sketch {
@@ -30,7 +30,7 @@ std::vector<PenSample> read_stroke_csv(std::istream& in, const std::string& name
   std::string line;
   std::size_t number = 0;
   auto fail = [&](const std::string& what) -> void {
-    throw StrokeFileError(name + ":" + std::to_string(number) + ": " + what);
+    throw ParseError::at_line(name, number, what);
   };
   do {
     if (!std::getline(in, line)) {
@@ -58,9 +58,7 @@ std::vector<PenSample> read_stroke_csv(std::istream& in, const std::string& name
       if (it == column.end()) return fallback;
       const std::string& c = cells[it->second];
       double v = 0;
-      const auto [p, ec] = std::from_chars(c.data(), c.data() + c.size(), v);
-      if (ec != std::errc() || p != c.data() + c.size())
-        fail(std::string(key) + ": '" + c + "' is not a number");
+      if (read_number(c, v) != NumberText::ok) fail(std::string(key) + ": '" + c + "' is not a number");
       if (!std::isfinite(v)) fail(std::string(key) + ": '" + c + "' is not finite");
       return v;
     };
@@ -79,7 +77,7 @@ std::vector<PenSample> read_stroke_csv(std::istream& in, const std::string& name
 
 std::vector<PenSample> read_stroke_csv_file(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw StrokeFileError(path + ": cannot open file");
+  if (!in) throw ParseError(path, "cannot open file");
   return read_stroke_csv(in, path);
 }
 

@@ -15,7 +15,7 @@ class LineParser {
       : file_(file), line_(line), text_(text) {}
 
   [[noreturn]] void fail(const std::string& what) const {
-    throw HidRecordingError(file_, line_, what);
+    throw ParseError::at_line(file_, line_, what);
   }
 
   /// Next whitespace-separated token, empty at the end of the line.
@@ -63,7 +63,7 @@ class LineParser {
       if (out.size() == len)
         fail(std::string(what) + " has more than the " + std::to_string(len) +
              " bytes its length says");
-      out.push_back(std::uint8_t(std::stoul(std::string(t), nullptr, 16)));
+      out.push_back(std::uint8_t(t.size() == 1 ? digit(t[0], 16) : digit(t[0], 16) * 16 + digit(t[1], 16)));
     }
     if (out.size() != len)
       fail(std::string(what) + " length says " + std::to_string(len) + " bytes but " +
@@ -127,7 +127,7 @@ HidRecording read_hid_recording(std::istream& in, const std::string& file,
   while (std::getline(in, text)) {
     ++line;
     if (text.size() > limits.max_line_bytes)
-      throw HidRecordingError(
+      throw ParseError::at_line(
           file, line, "line longer than " + std::to_string(limits.max_line_bytes) + " bytes");
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (text.find_first_not_of(" \t") == std::string::npos) continue;
@@ -136,7 +136,7 @@ HidRecording read_hid_recording(std::istream& in, const std::string& file,
       continue;
     }
     if (text.size() < 2 || text[1] != ':')
-      throw HidRecordingError(file, line, "not a hid-recorder line (expected 'X: ...')");
+      throw ParseError::at_line(file, line, "not a hid-recorder line (expected 'X: ...')");
     LineParser p(file, line, std::string_view(text).substr(2));
     switch (text[0]) {
       case 'D':
@@ -179,15 +179,15 @@ HidRecording read_hid_recording(std::istream& in, const std::string& file,
         p.fail(std::string("unknown line type '") + text[0] + ":'");
     }
   }
-  if (in.bad()) throw HidRecordingError(file, line, "read error");
+  if (in.bad()) throw ParseError::at_line(file, line, "read error");
   if (!have_descriptor)
-    throw HidRecordingError(file, line, "no R: line (the report descriptor) in the file");
+    throw ParseError::at_line(file, line, "no R: line (the report descriptor) in the file");
   return rec;
 }
 
 HidRecording read_hid_recording_file(const std::string& path, const RecordingLimits& limits) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw HidRecordingError(path, 0, "cannot open file");
+  if (!in) throw ParseError::at_line(path, 0, "cannot open file");
   return read_hid_recording(in, path, limits);
 }
 

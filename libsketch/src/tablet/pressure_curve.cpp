@@ -1,10 +1,11 @@
 #include "sketch/tablet/pressure_curve.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
+
+#include "sketch/io/number_text.h"
 
 namespace sketch::tablet {
 
@@ -90,8 +91,7 @@ std::vector<std::string_view> fields_of(std::string_view text) {
 
 double number_of(std::string_view field, std::string_view text) {
   double v = 0;
-  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-  if (ec != std::errc() || end != field.data() + field.size() || !std::isfinite(v))
+  if (read_number(field, v) != NumberText::ok || !std::isfinite(v))
     throw std::invalid_argument("pressure curve \"" + std::string(text) + "\": \"" +
                                 std::string(field) + "\" is not a finite number");
   return v;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sketch/camera/camera.h"
+#include "sketch/io/parse_error.h"
 
 namespace sketch {
 
@@ -11,10 +12,10 @@ namespace sketch {
 ///  "parallel_projection":false, "parallel_scale":1.0, "viewport":[width,height]}
 std::string camera_to_json(const Camera& camera);
 
-/// Parses and validates; throws std::invalid_argument "SOURCE: what is wrong".
+/// Parses and validates; throws ParseError "SOURCE: place: what is wrong".
 Camera camera_from_json(const std::string& text, const std::string& source);
 
-/// Reads a camera.json file; throws std::invalid_argument naming the file.
+/// Reads a camera.json file; throws ParseError naming the file.
 Camera read_camera_file(const std::string& path);
 
 }  // namespace sketch

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sketch/io/parse_error.h"
 #include "sketch/geometry/affine_transform.h"
 #include "sketch/strokes/drawn_stroke.h"
 #include "sketch/geometry/plane.h"
@@ -16,11 +17,9 @@ namespace sketch {
 
 inline constexpr int kDocumentVersion = 1;
 
-/// A document that cannot be read or written: the message names the file and what is wrong.
-class DocumentError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// A document that cannot be read or written: the one ParseError of every reader, naming the
+/// file, the place in it ("strokes[2].width") and what is wrong.
+using DocumentError = ParseError;
 
 struct DocumentMesh {
   /// The mesh file. In memory: as resolved against the document's folder on load (or as the

@@ -2,13 +2,11 @@
 // offset) and what is wrong.
 #pragma once
 
-#include <stdexcept>
+#include "sketch/io/parse_error.h"
 
 namespace sketch {
 
-class MeshFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// The one ParseError of every reader, under the name the mesh readers have always used.
+using MeshFileError = ParseError;
 
 }  // namespace sketch

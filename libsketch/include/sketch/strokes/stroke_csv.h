@@ -8,14 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "sketch/io/parse_error.h"
 #include "sketch/strokes/pen_sample.h"
 
 namespace sketch {
 
-class StrokeFileError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+/// A stroke file that cannot be read: the one ParseError of every reader ("FILE:LINE: what").
+using StrokeFileError = ParseError;
 
 /// Columns may come in any order; `x` and `y` are required, `pressure` (default 1), `time`
 /// (default: row index / 200 s), `tilt_x`, `tilt_y` optional; unknown columns are ignored.

@@ -5,9 +5,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "sketch/io/parse_error.h"
+
 namespace sketch::tablet {
 
-/// Base of all tablet errors (descriptor, report, recording, device).
+/// Base of the tablet errors: descriptor, report and device. (A recording is a file: its errors
+/// are ParseErrors, see HidRecordingError.)
 class TabletError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -37,16 +40,9 @@ class HidReportError : public TabletError {
   using TabletError::TabletError;
 };
 
-/// A hid-recorder text file that cannot be read; the message is "FILE:LINE: what".
-class HidRecordingError : public TabletError {
- public:
-  HidRecordingError(const std::string& file, std::size_t line, const std::string& what)
-      : TabletError(file + ":" + std::to_string(line) + ": " + what), line_(line) {}
-  std::size_t line() const { return line_; }
-
- private:
-  std::size_t line_;
-};
+/// A hid-recorder text file that cannot be read: the one ParseError of every reader, whose
+/// message is "FILE:LINE: what". (Not a TabletError: it is about a file, not a device.)
+using HidRecordingError = ParseError;
 
 /// A device that cannot be opened, read or that went away (unplugged).
 class TabletDeviceError : public TabletError {

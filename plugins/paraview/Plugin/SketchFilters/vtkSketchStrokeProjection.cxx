@@ -18,6 +18,7 @@
 
 #include "sketch/camera/camera_json.h"
 #include "sketch/document/exports.h"
+#include "sketch/strokes/active_plane.h"
 #include "sketch/strokes/drawn_stroke.h"
 #include "sketch/strokes/scene.h"
 #include "sketch/strokes/stroke_csv.h"
@@ -160,6 +161,8 @@ int vtkSketchStrokeProjection::RequestData(vtkInformation*, vtkInformationVector
 
   sketch::Scene scene;
   if (query.bvh) scene.add_mesh(query.piece.mesh, query.bvh);
+  // The placement rule of the app and the CLI (a no-op while the plugin's scene has no plane).
+  stroke.settings = sketch::on_active_plane(stroke.settings, scene, 0);
   sketch::DrawnStroke drawn = sketch::draw_stroke(scene, std::move(stroke));
   sketchpv::to_global_ids(drawn.projection, query.piece);
   // Rank 0 holds the result; the others the same arrays and field data, without points.
