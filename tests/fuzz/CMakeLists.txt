@@ -1,5 +1,5 @@
 # libFuzzer targets for the tablet layer (the descriptor parser, the report decoder with the
-# encoder as its inverse, the .hid reader), for the mesh readers (PLY, OBJ, OFF) and for the
+# encoder as its inverse, the .hid reader), for the mesh readers (PLY, OBJ, OFF, STL) and for the
 # text inputs: the .sketch.json document, camera.json, stroke CSV and the CLI's ray file. Needs clang
 # (-fsanitize=fuzzer); each target runs for SKETCH_FUZZ_SECONDS as a ctest test labelled "fuzz".
 #   cmake -S . -B build-fuzz -G Ninja -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang \
@@ -53,20 +53,22 @@ foreach(target descriptor decoder recording)
     TIMEOUT 120)
 endforeach()
 
-# The mesh readers (PLY, OBJ, OFF), each compiled directly from its sources (no TBB, nothing
+# The mesh readers (PLY, OBJ, OFF, STL), each compiled directly from its sources (no TBB, nothing
 # else of libsketch). Their seeds are committed (tests/fuzz/seeds/<format>: for PLY ASCII,
 # both binary byte orders, the common and the general binary layouts); inputs that once failed
 # stay in tests/fuzz/regressions/<format>.
-foreach(format ply obj off)
+foreach(format ply obj off stl)
   set(target fuzz_${format})
-  # OBJ and OFF are text read from a stream and share one target source; PLY reads a buffer.
-  if(format STREQUAL "ply")
-    set(source ply_fuzz.cpp)
+  # OBJ and OFF are text read from a stream and share one target source; PLY and STL read a
+  # buffer and share another.
+  if(format STREQUAL "ply" OR format STREQUAL "stl")
+    set(source buffer_mesh_fuzz.cpp)
   else()
     set(source text_mesh_fuzz.cpp)
   endif()
   add_executable(${target} ${source} ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/${format}_file.cpp
-    ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/mesh.cpp ${io_sources})
+    ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/mesh.cpp
+    ${CMAKE_SOURCE_DIR}/libsketch/src/bvh/huge_page_allocator.cpp ${io_sources})
   string(TOUPPER ${format} upper)
   target_compile_definitions(${target} PRIVATE SKETCH_FUZZ_${upper})
   target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
