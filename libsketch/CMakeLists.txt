@@ -25,6 +25,8 @@ target_sources(sketch PRIVATE
   src/bvh/closest_point.cpp
   src/bvh/huge_page_allocator.cpp
   src/bvh/mesh_bvh.cpp
+  src/bvh/mesh_bvh_queries.cpp
+  src/bvh/simd_support.cpp
   src/bvh/wide_bvh.cpp
 )
 # camera: the camera contract: display points to rays, and its JSON form.
@@ -91,18 +93,27 @@ find_package(TBB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(sketch PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 target_link_libraries(sketch PRIVATE TBB::tbb)
-# SIMD level of the BVH traversal: sse4 (x86-64-v2, runs on any x86-64 CPU of the last decade)
-# or avx2 (x86-64-v3: AVX2/FMA; MeshBvh refuses to build on a CPU without it).
+# SIMD level of the BVH queries: sse4 (x86-64-v2, runs on any x86-64 CPU of the last decade)
+# or avx2 (x86-64-v3: AVX2/FMA). Only the kernel translation units get the -march flag; the rest
+# of libsketch is baseline x86-64, so the CPU check (src/bvh/simd_support.cpp, run by the MeshBvh
+# constructor before any kernel can run) works, and refuses cleanly, on any x86-64 CPU.
+# tests/unit/simd_baseline_objects.sh checks the other objects hold no later instruction.
 set(SKETCH_SIMD "sse4" CACHE STRING "SIMD level of libsketch: sse4 (portable default) or avx2")
 set_property(CACHE SKETCH_SIMD PROPERTY STRINGS sse4 avx2)
+set(SKETCH_SIMD_KERNELS src/bvh/mesh_bvh_queries.cpp)
+set_property(TARGET sketch PROPERTY SKETCH_SIMD_KERNELS ${SKETCH_SIMD_KERNELS})
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   if(SKETCH_SIMD STREQUAL "avx2")
-    target_compile_options(sketch PRIVATE -march=x86-64-v3)
+    set(SKETCH_SIMD_MARCH -march=x86-64-v3)
   elseif(SKETCH_SIMD STREQUAL "sse4")
-    target_compile_options(sketch PRIVATE -march=x86-64-v2)
+    set(SKETCH_SIMD_MARCH -march=x86-64-v2)
   else()
     message(FATAL_ERROR "SKETCH_SIMD must be sse4 or avx2, not '${SKETCH_SIMD}'")
   endif()
+  set_source_files_properties(${SKETCH_SIMD_KERNELS} PROPERTIES COMPILE_OPTIONS ${SKETCH_SIMD_MARCH})
+  string(TOUPPER "${SKETCH_SIMD}" _sketch_simd_upper)
+  set_source_files_properties(src/bvh/simd_support.cpp PROPERTIES
+    COMPILE_DEFINITIONS SKETCH_SIMD_LEVEL_${_sketch_simd_upper})
 endif()
 set_target_properties(sketch PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME sketch)
 

@@ -12,6 +12,7 @@
 #include "grid_mesh_files.h"
 #include "sketch/bvh/bvh_builder.h"
 #include "sketch/bvh/mesh_bvh.h"
+#include "sketch/bvh/wide_bvh.h"
 #include "sketch/cancel.h"
 #include "sketch/mesh/obj_file.h"
 #include "sketch/mesh/off_file.h"
@@ -178,6 +179,49 @@ TEST(Cancel, BvhBuildPollsFromStartToEnd) {
   EXPECT_EQ(same.primitive_indices, bvh.primitive_indices);
   CountingToken last(all.polls());
   EXPECT_THROW(build_sah(boxes, centers, parallel, &last), Cancelled);
+}
+
+// The stages after the binary build poll too: the collapse to the wide tree before wide node 0,
+// 4096, 8192, ..., and the leaf layout every 65536 triangles (serially). A serial MeshBvh build
+// polls exactly: once before and after each of its three stages, the binary build's polls (as
+// build_sah's over the same boxes), the collapse's and the layout's.
+TEST(Cancel, MeshBvhPollsInEveryStage) {
+  const TriangleMesh mesh = read_ply_buffer(grid_mesh_text(300, GridFormat::kBinaryPly), "grid");
+  MeshBvh::Options options;
+  options.build_threads = 1;
+  options.keep_binary_tree = true;
+  CountingToken whole;
+  options.cancel = &whole;
+  const MeshBvh bvh(mesh, options);
+
+  CountingToken wide;
+  const WideBvh collapsed = build_wide(bvh.bvh(), &wide);
+  ASSERT_GT(collapsed.nodes.size(), 2u * 4096) << "too few wide nodes to poll several times";
+  EXPECT_EQ(wide.polls(), long((collapsed.nodes.size() + 4095) / 4096));
+  for (long k = 1; k <= wide.polls(); ++k) {
+    CountingToken stop(k);
+    EXPECT_THROW(build_wide(bvh.bvh(), &stop), Cancelled) << "poll " << k;
+    EXPECT_EQ(stop.polls(), k);
+  }
+
+  std::vector<BBox> boxes;
+  std::vector<Vec3f> centers;
+  for (std::size_t k = 0; k < mesh.triangle_count(); ++k) {
+    boxes.push_back(mesh.triangle_bounds(k));
+    centers.push_back(boxes.back().center());
+  }
+  SahConfig sah = options.sah;
+  sah.threads = 1;
+  CountingToken binary;
+  build_sah(boxes, centers, sah, &binary);
+  const long layout = long(bvh.bvh().primitive_indices.size() / 65536);
+  ASSERT_GE(layout, 2);
+  EXPECT_EQ(whole.polls(), 4 + binary.polls() + wide.polls() + layout);
+  // Told to stop at the layout's last poll, the build stops there.
+  CountingToken stop(whole.polls() - 1);
+  options.cancel = &stop;
+  EXPECT_THROW(MeshBvh(mesh, options), Cancelled);
+  EXPECT_EQ(stop.polls(), whole.polls() - 1);
 }
 
 TEST(Cancel, PlyFilesStopHalfway) {

@@ -7,10 +7,10 @@
 #include <span>
 #include <vector>
 
-#include "sketch/geometry/bbox.h"
 #include "sketch/bvh/bvh.h"
 #include "sketch/bvh/bvh_builder.h"
 #include "sketch/bvh/huge_page_allocator.h"
+#include "sketch/geometry/bbox.h"
 
 namespace sketch::detail {
 
@@ -29,8 +29,10 @@ static_assert(offsetof(PrimRef, center) + 4 * sizeof(float) <= sizeof(PrimRef),
               "the centre's four-float load stays inside the PrimRef");
 
 /// The references of one build: tens of megabytes written once, so on huge pages (a fresh 4 KiB
-/// page costs microseconds to fault in on a virtual machine).
-using PrimRefs = std::vector<PrimRef, HugePageAllocator<PrimRef>>;
+/// page costs microseconds to fault in on a virtual machine). PrimRefs(n) is allocated, not
+/// zero-filled (for 4M triangles the zeroing was 0.3 s with no cancel poll): MeshBvh fills every
+/// element in polled chunks right after.
+using PrimRefs = std::vector<PrimRef, UninitializedHugePageAllocator<PrimRef>>;
 
 /// References for the primitives with finite, non-empty boxes and finite centres, in order.
 PrimRefs make_refs(std::span<const BBox> boxes, std::span<const Vec3f> centers);

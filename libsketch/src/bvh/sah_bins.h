@@ -1,4 +1,4 @@
-// Internal: the bins of the binned SAH builder (Wald 2007), filled with SSE: each bin keeps the
+// Internal: the bins of the binned SAH builder (Wald 2007), filled with SSE2: each bin keeps the
 // bounds of the primitive boxes whose centre falls in it, on each of the three axes at once.
 #pragma once
 
@@ -13,6 +13,13 @@
 namespace sketch::detail {
 
 inline constexpr int kMaxBins = 256;
+
+/// The lane-wise signed minimum (SSE4.1's _mm_min_epi32) in SSE2, so that the builder needs no
+/// -march flag: only the query kernels are built for SKETCH_SIMD's level (simd_support.h).
+inline __m128i min_epi32(__m128i a, __m128i b) {
+  const __m128i a_greater = _mm_cmpgt_epi32(a, b);
+  return _mm_or_si128(_mm_and_si128(a_greater, b), _mm_andnot_si128(a_greater, a));
+}
 
 /// The bin index of centre coordinate `c`: the scalar form, used by the partition; fill()
 /// computes exactly the same in SIMD.
@@ -104,8 +111,8 @@ struct AxisBins {
       const __m128 box_lower = _mm_loadu_ps(&r.box.lower.x);
       const __m128 box_upper = _mm_loadu_ps(&r.box.upper.x);
       const __m128 c = _mm_setr_ps(r.center.x, r.center.y, r.center.z, 0.0f);
-      _mm_store_si128(reinterpret_cast<__m128i*>(k),
-                      _mm_min_epi32(_mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(c, l), s)), last));
+      const __m128i raw = _mm_cvttps_epi32(_mm_mul_ps(_mm_sub_ps(c, l), s));
+      _mm_store_si128(reinterpret_cast<__m128i*>(k), min_epi32(raw, last));
       for (int a = 0; a < 3; ++a) {
         Bin& b = bin[a][k[a]];
         b.lower = _mm_min_ps(b.lower, box_lower);

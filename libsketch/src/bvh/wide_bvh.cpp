@@ -49,13 +49,18 @@ WideNode quantized_node(const BBox* boxes, int n) {
   return w;
 }
 
+// The collapse polls the cancel token once every this many wide nodes (a few milliseconds).
+constexpr std::size_t kCancelPollNodes = 4096;
+
 struct Collapser {
   const Bvh& bvh;
   WideBvh& out;
+  const CancelToken* cancel;
 
   /// Builds the wide node for binary node(s) `roots` (one leaf root, or an inner node's two
   /// children) and returns its index; children are laid out depth first after it.
   std::uint32_t make(std::uint32_t* roots, int count) {
+    if (out.nodes.size() % kCancelPollNodes == 0) throw_if_cancelled(cancel);
     std::uint32_t open[kWideArity];
     int n = 0;
     for (int i = 0; i < count; ++i)
@@ -102,7 +107,7 @@ struct Collapser {
 
 }  // namespace
 
-WideBvh build_wide(const Bvh& bvh) {
+WideBvh build_wide(const Bvh& bvh, const CancelToken* cancel) {
   WideBvh out;
   if (bvh.nodes.empty()) return out;
   if (bvh.primitive_indices.size() > kWideMaxSlots)
@@ -110,7 +115,7 @@ WideBvh build_wide(const Bvh& bvh) {
                             " primitives; a wide BVH holds at most " +
                             std::to_string(kWideMaxSlots));
   out.nodes.reserve(bvh.nodes.size() / 4 + 1);
-  Collapser c{bvh, out};
+  Collapser c{bvh, out, cancel};
   if (bvh.nodes[0].is_leaf()) {
     std::uint32_t root = 0;
     c.make(&root, 1);

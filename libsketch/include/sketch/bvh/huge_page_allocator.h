@@ -6,6 +6,8 @@
 
 #include <cstddef>
 #include <new>
+#include <type_traits>
+#include <utility>
 
 namespace sketch {
 
@@ -31,6 +33,31 @@ struct HugePageAllocator {
   template <typename U>
   bool operator==(const HugePageAllocator<U>&) const {
     return true;
+  }
+};
+
+/// HugePageAllocator whose value-initialising construct() leaves the element unwritten: a
+/// vector(n) is allocated, not filled, so that its fresh pages are first touched (and faulted in)
+/// by the loop that writes them, which can poll a CancelToken. For trivially copyable and
+/// destructible aggregates only (PrimRef, float: implicit-lifetime types, whose member
+/// initialisers would otherwise write every element); the caller writes each element before it
+/// reads it.
+template <typename T>
+struct UninitializedHugePageAllocator : HugePageAllocator<T> {
+  using HugePageAllocator<T>::HugePageAllocator;
+  template <typename U>
+  struct rebind {
+    using other = UninitializedHugePageAllocator<U>;
+  };
+  template <typename U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    if constexpr (!std::is_trivially_copyable_v<U> || !std::is_trivially_destructible_v<U> ||
+                  !(std::is_aggregate_v<U> || std::is_arithmetic_v<U>))
+      ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
   }
 };
 

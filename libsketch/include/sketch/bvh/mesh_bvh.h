@@ -11,12 +11,12 @@
 
 #include "sketch/bvh/bvh.h"
 #include "sketch/bvh/bvh_builder.h"
-#include "sketch/cancel.h"
 #include "sketch/bvh/closest_point.h"
 #include "sketch/bvh/huge_page_allocator.h"
-#include "sketch/mesh/mesh.h"
-#include "sketch/geometry/ray.h"
 #include "sketch/bvh/wide_bvh.h"
+#include "sketch/cancel.h"
+#include "sketch/geometry/ray.h"
+#include "sketch/mesh/mesh.h"
 
 namespace sketch {
 
@@ -121,8 +121,9 @@ class MeshBvh {
   const TriangleMesh* mesh_;
   Options options_;
   WideBvh wide_;
-  /// Each leaf's vertices structure-of-arrays, then its triangle ids (see src/bvh/leaf_intersect.h).
-  std::vector<float, HugePageAllocator<float>> leaves_;
+  /// Each leaf's vertices structure-of-arrays, then its triangle ids (see
+  /// src/bvh/leaf_intersect.h).
+  std::vector<float, UninitializedHugePageAllocator<float>> leaves_;
   std::size_t slots_ = 0;  ///< primitive slots: triangles in the leaves
   /// Bit k set: a leaf starts at slot k (the leaves tile the slots), to tell real leaf
   /// references from anything else a caller passes as a hint.

@@ -18,9 +18,10 @@
 #include <cstring>
 #include <vector>
 
-#include "sketch/geometry/bbox.h"
 #include "sketch/bvh/bvh.h"
 #include "sketch/bvh/huge_page_allocator.h"
+#include "sketch/cancel.h"
+#include "sketch/geometry/bbox.h"
 
 namespace sketch {
 
@@ -101,6 +102,8 @@ struct WideBvh {
 /// the inner child of largest surface area until it has eight. Leaves are the binary leaves,
 /// unchanged, so closest hits through either tree are the same. Throws std::length_error for a
 /// tree with more than kWideMaxSlots primitives or a leaf of more than kWideMaxLeafSize.
-WideBvh build_wide(const Bvh& bvh);
+/// Polls `cancel` (optional) before wide node 0, 4096, 8192, ... and throws Cancelled when it
+/// asks to stop.
+WideBvh build_wide(const Bvh& bvh, const CancelToken* cancel = nullptr);
 
 }  // namespace sketch
