@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # One command from a fresh Debian 12 clone to a running sketch3d or a passing test suite.
 #   ./setup.sh run    install dependencies, build, open the bundled sample scan
 #   ./setup.sh test   install dependencies, build, run every test (also the sanitizer build)

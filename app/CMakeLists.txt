@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The VTK side: mesh loading/adapters shared by the CLI and (later) the Qt app.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel FiltersGeometry IOGeometry IOLegacy IOPLY IOXML)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libsketch: the core. C++20, no Qt, no VTK. Installable: find_package(sketch) -> sketch::sketch.
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)

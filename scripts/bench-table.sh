@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Prints the README's results tables from `sketch3d-cli bench --json`:
 # - for each mesh and each of the stroke, mixed and random ray kinds, one Markdown row with
 #   Mrays/s and the ratio to Embree per engine, and the fastest sketch mode's ratio to CGAL and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian 12 packages sketch3d needs to build and test. Skips apt entirely when
 # every package is already installed (dpkg -s), so a warm machine starts at once.
 set -euo pipefail
@@ -6,7 +7,7 @@ set -euo pipefail
 packages=(
   # toolchain
   g++ cmake ninja-build pkg-config ccache git ca-certificates file
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev clang-format clang-tidy
   # libraries
   libvtk9-dev libvtk9-qt-dev qtbase5-dev nlohmann-json3-dev libtbb-dev libhidapi-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Makes the 10M-triangle benchmark mesh: the full-resolution dragon (scripts/fetch-dragon.sh)
 # with every triangle split in 4 at its edge midpoints, then in 3 at its centroid:
 # 871,414 x 12 = 10,456,968 triangles, written as binary PLY next to the dragon (not committed).

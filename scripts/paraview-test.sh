@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the sketch3d ParaView plugin (plugins/paraview) against Debian 12's ParaView 5.11 and
 # runs its pvbatch tests, serial and on 2 MPI ranks. Prints "N passed, N failed" last and exits
 # non-zero when a test fails.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Opens the bundled sample scan (resources/sample/, the Stanford dragon) in sketch3d, with a
 # drawing plane: what `./setup.sh run` ends with.
 #   scripts/run-sample.sh [BUILD_DIR] [sketch3d options...]

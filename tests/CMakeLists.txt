@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -23,6 +24,8 @@ if(SKETCH_BUILD_APP)
   add_subdirectory(cli)
   add_subdirectory(vtk)
   add_subdirectory(cli/strokes)
+  # The source tree's own checks (format, clang-tidy, licences) run with the full build.
+  add_subdirectory(lint)
 endif()
 if(SKETCH_BUILD_VALIDATION)
   add_subdirectory(validation)

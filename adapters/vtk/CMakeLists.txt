@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The vtkPolyData <-> sketch::TriangleMesh adapter, one source for the app and the ParaView
 # plugin. The caller finds VTK first: the app the system VTK 9.1 (app/CMakeLists.txt), the plugin
 # ParaView's own VTK (plugins/paraview/CMakeLists.txt), so each build compiles it against its VTK.

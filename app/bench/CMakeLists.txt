@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The side-by-side ray-casting benchmark behind `sketch3d-cli bench`. Engines: sketch always;
 # Embree, CGAL and VTK's locators when found (SKETCH_BENCH_HAVE_*).
 add_library(sketch_bench STATIC

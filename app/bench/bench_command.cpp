@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli bench --mesh M [--rays R | --kind stroke|mixed|random --count N]
 //   [--engines a,b,...] [--threads T] [--build-threads B] [--reps K] [--edge-rays E] [--json]
 //

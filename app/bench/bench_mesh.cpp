@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli bench-mesh --mesh M --out O.ply [--subdivide 4,3]: bigger meshes for the bench,
 // made from a real scan so the triangle distribution stays scan-like. Step "4" splits every
 // triangle at its edge midpoints (shared midpoints are merged, the surface stays watertight);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What one bench run measured, per engine, and how it is printed (a table or one JSON object).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CGAL adapter: AABB_tree over Triangle_3 primitives (Simple_cartesian<double>), closest hit by
 // AABB_tree::first_intersection. The only file of the bench that includes CGAL.
 #include <CGAL/AABB_traits.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Embree 3 adapter: one triangle geometry over a copy of the mesh (Embree wants its vertex
 // buffer padded), rtcIntersect1 per ray. `robust` sets RTC_SCENE_FLAG_ROBUST.
 #include <embree3/rtcore.h>

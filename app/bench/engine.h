@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A ray-casting engine as the benchmark sees it: build an acceleration structure over a mesh,
 // then answer closest-hit queries. One adapter per library (sketch, Embree, CGAL, VTK), each in
 // its own .cpp so that only that file includes the library.
@@ -10,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "sketch/mesh/mesh.h"
 #include "sketch/geometry/ray.h"
+#include "sketch/mesh/mesh.h"
 
 namespace sketch::bench {
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Factories of the engine adapters; each is defined in its library's own .cpp and only
 // compiled when that library was found (SKETCH_BENCH_HAVE_EMBREE, _CGAL, _VTK).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Engine names as --engines spells them, and which of them this build has.
 #include <utility>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libsketch adapter: MeshBvh (8-wide BVH collapsed from the binned SAH tree). Three ways to cast,
 // all with the same answers: "sketch" as a StrokeCaster casts a whole stroke (packets of
 // consecutive rays that share their origin, MeshBvh::closest_hits_coherent), "sketch-plain"

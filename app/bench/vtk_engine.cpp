@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // VTK adapters: vtkStaticCellLocator and vtkOBBTree, closest hit by IntersectWithLine over a
 // finite segment long enough to cross the whole mesh (the ray's t is rescaled from it).
 #include <vtkAbstractCellLocator.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Command-line arguments of sketch3d-cli subcommands: --name value options and flags.
 #pragma once
 

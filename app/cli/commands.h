@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli subcommands. Each returns the process exit status; UsageError and
 // MeshFileError escaping them become exit status 2 in main.
 #pragma once

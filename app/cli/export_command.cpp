@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli export DOC [--format vtp|obj|csv|mrk.json] --out F [--coordinates LPS|RAS]
 #include <cstdio>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli fit DOC [--tolerance-px T] --out DOC2 [--reproject]
 #include <cstdio>
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli hid list [--all]
 // sketch3d-cli hid replay FILE.hid [--viewport W H] [--out samples.csv] [--rotation 0|90|180|270]
 //                         [--stretch] [--area "u0 v0 u1 v1"] [--pressure-gamma G]

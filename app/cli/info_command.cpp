@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli info --mesh M [--json]: triangle count, bounds, and both builders' BVH stats.
 #include <cstdio>
 

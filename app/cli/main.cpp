@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli: the headless face of sketch3d. No X server, no Qt.
 #include <cstdio>
 #include <exception>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared steps of the CLI commands: load a mesh (warning on stderr) and build its BVH, timed.
 #pragma once
 

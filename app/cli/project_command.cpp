@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli project --mesh M... [--plane "px py pz nx ny nz"]... --camera C --stroke S
 //                      --out O [--placement P] [--on-miss split|plane] [--tolerance-px T]
 //                      [--label L] [--bench N]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli/ray_file.h"
 
 #include <cmath>
@@ -24,9 +25,7 @@ std::vector<RayD> read_rays(std::istream& in, const std::string& name) {
     double v[6];
     int count = 0;
     std::string word;
-    auto fail = [&](const std::string& what) {
-      throw ParseError::at_line(name, number, what);
-    };
+    auto fail = [&](const std::string& what) { throw ParseError::at_line(name, number, what); };
     while (fields >> word) {
       if (count == 6) fail("more than six numbers (expected 'ox oy oz dx dy dz')");
       const NumberText read = read_number(word, v[count]);

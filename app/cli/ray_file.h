@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Ray files of `sketch3d-cli raycast`: one ray a line, "ox oy oz dx dy dz".
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli raycast --mesh M --rays R [--out H] [--builder sah|median] [--any-hit]
 #include <chrono>
 #include <cstdio>

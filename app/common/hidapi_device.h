@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Pen tablets through hidapi (hidraw backend): enumeration, opening, the report descriptor
 // (hidapi 0.13 has no call for it: sysfs, then the HIDIOCGRDESC ioctl) and reading reports.
 // The device-independent parts (parsing, decoding, sessions) are in libsketch's sketch/tablet.

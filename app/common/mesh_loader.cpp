@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "common/mesh_loader.h"
 
 #include <vtkAlgorithm.h>
@@ -127,7 +128,7 @@ LoadedMesh load_mesh(const std::string& path, const CancelToken* cancel) {
       reader = r;
     } else {
       throw MeshFileError(path, "unknown mesh format '" + ext +
-                          "' (supported: " + supported_mesh_extensions() + ")");
+                                    "' (supported: " + supported_mesh_extensions() + ")");
     }
     try {
       loaded.mesh = to_triangle_mesh(run_reader(reader, path, cancel));

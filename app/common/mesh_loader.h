@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Loading meshes from files: PLY, OBJ, OFF and STL with libsketch's own readers (in the file's
 // precision), VTP and legacy VTK through VTK's readers.
 #pragma once

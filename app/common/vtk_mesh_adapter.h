@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The app's names for the shared vtkPolyData <-> TriangleMesh adapter (adapters/vtk), which
 // the ParaView plugin compiles too.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The view's camera: right-drag rotates about the focal point, middle-drag pans, the wheel
 // zooms; presets and "reset view". The maths of each move is libsketch's
 // (sketch/camera/camera_moves.h); this adapter reads the VTK camera into the camera contract and

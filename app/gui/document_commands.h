@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Undoable changes to the document. Each command says in its text what it will undo
 // ("Undo Add stroke 3", "Undo Move plane").
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // File handling for the main window: New, Open, Open mesh, Save (Ctrl+S saves a document that
 // has a path without asking), Save As, recent files, exports, autosave and crash recovery.
 // Errors are shown naming the file; the open document is never lost to a failed open.

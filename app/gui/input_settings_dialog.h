@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Choosing a raw HID pen tablet: the digitizers hidapi enumerates, with names and
 // vendor:product ids, and a clear message when there are none or they cannot be opened.
 #pragma once

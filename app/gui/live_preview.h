@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The live curve of the stroke being drawn, fitted as the pen moves with a bounded amount of work
 // per sample however long the stroke gets (refitting the whole stroke on every sample made a long
 // stroke quadratic).

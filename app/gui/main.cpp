@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d [--mesh FILE]... [DOCUMENT.sketch.json]
 //   Opens the document (a new one if the file does not exist) with those meshes; Ctrl+S saves
 //   to that path. With no arguments, opens the bundled sample scan with a drawing plane.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The sketch3d main window: the 3D view, the tool modes, menus, panels and status bar, wired to
 // the session that holds the document.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The 3D handle that moves and rotates the active drawing plane in Plane mode
 // (vtkImplicitPlaneWidget2): drag the plane to move it along its normal, drag the arrow to tilt.
 #pragma once

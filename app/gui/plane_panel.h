@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The drawing-planes panel: several planes, one active; numeric point and normal; presets
 // (front, side, top, facing the view); through the picked point; along the surface normal at
 // the picked point; fit to the selected stroke; add and remove. Each change is undoable.

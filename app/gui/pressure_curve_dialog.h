@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Edit › Pressure curve: one libsketch PressureCurve for every pen (Qt tablet events and raw HID
 // tablets), edited as a Bézier with two handles, as tablet drivers' curve editors do: drag the
 // handles or type their numbers. Kept in QSettings (`input/pressure_curve`, the curve's text

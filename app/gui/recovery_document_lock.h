@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Is this document open in another sketch3d window? Every window holds a QLockFile for the path
 // of its document, AppDataLocation/open/<hash of the path>.lock, while it has that document
 // open. A second window (in any instance) that opens the same document cannot take the lock

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Crash recovery files: one autosave per open document, in AppDataLocation/recovery/. Every
 // window holds a slot there, named by an id that stays the same for the window's life:
 //   <id>.lock          a QLockFile, held while the window lives

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The question asked at start-up for each orphaned autosave: restore it, discard it, or keep
 // it for later (the safe answer, also what Escape gives).
 #pragma once

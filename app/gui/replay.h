@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Replaying recorded pen input into the view as if drawn: for demos, bug reports and the
 // latency measurement.
 #pragma once

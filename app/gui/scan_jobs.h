@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Loading scans in the background, with a progress bar and Cancel in the status bar; the UI
 // never waits for a reader or a BVH build.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Loading a mesh and building its BVH off the UI thread.
 #pragma once
 
@@ -7,9 +8,9 @@
 #include <memory>
 #include <string>
 
+#include "sketch/bvh/mesh_bvh.h"
 #include "sketch/cancel.h"
 #include "sketch/mesh/mesh.h"
-#include "sketch/bvh/mesh_bvh.h"
 
 class vtkPolyData;
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the 3D view draws: scanned meshes, drawing planes as translucent grids, strokes as tubes
 // or camera-facing ribbons whose size follows pressure, and the live preview of the stroke being
 // drawn.
@@ -10,9 +11,9 @@
 
 #include "sketch/geometry/affine_transform.h"
 #include "sketch/geometry/bbox.h"
-#include "sketch/mesh/mesh.h"
 #include "sketch/geometry/plane.h"
 #include "sketch/geometry/vec.h"
+#include "sketch/mesh/mesh.h"
 
 class vtkActor;
 class vtkPolyData;

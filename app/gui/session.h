@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The open document and everything derived from it that the app needs: the loaded scans with
 // their BVHs, the scene of drawing surfaces, the active plane and the settings for new strokes.
 // Every change to the document goes through the undo stack (see document_commands.h).

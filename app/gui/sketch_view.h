@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The 3D view: a VTK render window in a Qt widget, with sketch3d's own input handling.
 //
 // VTK's Qt adapter ignores tablet events and would map the mouse buttons to its own camera

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Drawing: pen samples from the view are projected into the scene as they arrive, the curve is
 // fitted and shown live (LivePreview: a bounded refit per sample), and the finished stroke is
 // fitted whole and enters the document as one undoable step.

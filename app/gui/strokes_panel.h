@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The strokes panel: every stroke with its label and length; the selected stroke's colour,
 // width and label can be changed (each change undoable).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where pen input comes from (the Input menu, persisted in QSettings): Qt tablet events (the
 // default, handled by SketchView itself), or a raw HID tablet read through hidapi (or any
 // TabletDevice: tests use fakes). Also plays .hid recordings into the view as if drawn, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Whether raw HID tablets can be used here, and what to tell the user when not: no digitizer
 // found, or /dev/hidraw* not readable (permissions: a udev rule, or the input/plugdev group).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A live tablet device for the app: a TabletSession reading on its own thread, its reports
 // marshalled to the UI thread (queued onto this object, so nothing arrives after it is gone),
 // and a RecordingTap in front of the device for "Record input".

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Input menu: Qt tablet events (default) / Raw HID device… / Replay .hid file… /
 // Record input… (Stop recording), with the status bar messages of TabletInput.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tablet reports (u, v in 0..1 on the tablet) as pen input of the view: the area mapping puts
 // them on the view's viewport (letterboxed, aspect preserved), the app's pressure curve shapes
 // the pressure, and the view's own signals carry them, so they take exactly the path of live

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Playing a .hid recording into the view as if drawn: a QTimer on the UI thread paces libsketch's
 // RecordingPlayer, delivering each decoded report when its recorded timestamp comes (real
 // time), or as fast as possible (in time slices, so the window stays responsive) for tests and

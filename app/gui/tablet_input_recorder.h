@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // "Record input": every report read from a raw device is captured, in hid-recorder format
 // (docs/tablet.md), with the device's descriptor and name. The reports stream into a temporary
 // file next to the target while recording (from the session's reader thread); stop() renames it

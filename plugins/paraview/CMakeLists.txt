@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The sketch3d ParaView plugin: its own CMake project against Debian's ParaView 5.11, which ships
 # its own VTK 9.2 (libvtk*-pv5.11.so). It compiles libsketch (no VTK) itself, so it never links
 # the system VTK 9.1 the app uses. scripts/paraview-test.sh configures, builds and tests it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The real app under a (virtual) X server: real widgets, real mouse and tablet events.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The sketch3d window driven by real Qt events (mouse and tablet) under a virtual X server.
 #include <QVTKOpenGLNativeWidget.h>
 #include <QApplication>
@@ -21,10 +22,10 @@
 #include "replay.h"
 #include "scan_jobs.h"
 #include "session.h"
-#include "sketch/strokes/curve.h"
-#include "sketch/document/document.h"
 #include "sketch/bvh/mesh_bvh.h"
+#include "sketch/document/document.h"
 #include "sketch/mesh/off_file.h"
+#include "sketch/strokes/curve.h"
 #include "strokes_panel.h"
 
 using namespace sketch;

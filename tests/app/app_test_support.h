@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Shared by the app's Qt tests: a test mesh and the check that a stroke lies on it.
 #pragma once
 
 #include <QString>
 
-#include "sketch/strokes/drawn_stroke.h"
 #include "sketch/mesh/mesh.h"
+#include "sketch/strokes/drawn_stroke.h"
 
 namespace sketch::testing {
 

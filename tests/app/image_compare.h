@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Image regression: compare a rendered view with a baseline PNG.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Loading meshes and documents in the app as a user meets it: Cancel stops a load midway, load
 // errors say what is wrong, the busy bar goes away, warnings are shown, scripted runs end.
 #include <QVTKOpenGLNativeWidget.h>

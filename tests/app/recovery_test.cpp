@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Crash recovery, end to end: the real sketch3d binary run as processes (killed with SIGKILL,
 // two at once, scripted runs), each test with its own HOME and XDG folders so the user's own
 // settings and recovery files are never touched. The autosave interval is made short with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Pen tablets in the app (docs/tablet.md, "In the app"): .hid recordings replayed into a real
 // window, a live device read on the session's thread, "Record input", an unplugged device, the
 // Input menu and its messages. Runs under a virtual X server.
@@ -25,13 +26,13 @@
 #include "app_test_support.h"
 #include "document_files.h"
 #include "main_window.h"
+#include "recording_device.h"
 #include "session.h"
-#include "sketch/document/document.h"
 #include "sketch/bvh/mesh_bvh.h"
+#include "sketch/document/document.h"
 #include "sketch/mesh/off_file.h"
 #include "sketch/tablet/area_mapping.h"
 #include "sketch/tablet/hid_descriptor.h"
-#include "recording_device.h"
 #include "sketch/tablet/report_decoder.h"
 #include "sketch/tablet/report_encoder.h"
 #include "tablet_input.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The view's pen input and what it shows, driven by real Qt events under a virtual X server:
 // ribbons that keep facing the camera, sample times from the events' own timestamps, one saved
 // pressure curve for Qt and HID pens, and a live preview whose work per sample is bounded.
@@ -31,8 +32,8 @@
 #include "document_files.h"
 #include "main_window.h"
 #include "session.h"
-#include "sketch/strokes/curve.h"
 #include "sketch/document/document.h"
+#include "sketch/strokes/curve.h"
 #include "sketch/tablet/hid_descriptor.h"
 #include "sketch/tablet/hid_recording.h"
 #include "sketch/tablet/pressure_curve.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Google Benchmark micro-benchmarks of the BVH build and traversal (not run by ctest):
 #   build/tests/bench/sketch_micro_bench [--benchmark_filter=...]
 find_package(benchmark QUIET)

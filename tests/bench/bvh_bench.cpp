@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Micro-benchmarks: BVH build (serial and parallel) and closest-hit traversal (one by one, as
 // an interleaved stream, with the stroke hint, any-hit) of 20 strokes of `sketch3d-cli bench`
 // (tools/ray_sets) on CGAL's bunny00 and on a 1M-triangle sphere. The side-by-side

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # sketch3d-cli run as a user runs it: real files, real exit codes, real messages.
 add_executable(sketch_cli_tests cli_test.cpp cli_runner.cpp)
 target_link_libraries(sketch_cli_tests PRIVATE sketch::sketch GTest::gtest_main)

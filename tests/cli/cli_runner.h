@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Running sketch3d-cli from tests: exit status, stdout and stderr, and scratch files.
 #pragma once
 

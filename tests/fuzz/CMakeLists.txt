@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets for the tablet layer (the descriptor parser, the report decoder with the
 # encoder as its inverse, the .hid reader), for the mesh readers (PLY, OBJ, OFF, STL) and for the
 # text inputs: the .sketch.json document, camera.json, stroke CSV and the CLI's ray file. Needs clang

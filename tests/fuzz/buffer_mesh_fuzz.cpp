@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary bytes as a PLY or an STL file (SKETCH_FUZZ_PLY, SKETCH_FUZZ_STL),
 // the readers that take the whole file as a buffer. Reading either succeeds or throws
 // MeshFileError (any other exception, a crash or a sanitizer report is a finding); a mesh that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the camera and document fuzz targets: what every camera a reader returns must
 // satisfy (the camera contract, DESIGN.md), and field-by-field equality for round trips.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary bytes as a camera.json file (camera_from_json). Parsing either
 // succeeds or throws std::invalid_argument (any other exception, a crash or a sanitizer report
 // is a finding). A camera that parses passes check_camera, and camera_to_json of it parses back

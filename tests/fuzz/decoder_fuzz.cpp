@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: [u16 descriptor length][descriptor][u8 length, report]... Every report
 // either decodes or throws HidReportError; a decoded report re-encodes to raw values that
 // decode the same (the encoder is the decoder's inverse).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary bytes as a report descriptor. Parsing and building the pen map
 // either succeed or throw a TabletError; then all-zero and all-one reports of every pen report
 // size decode without reading out of bounds.

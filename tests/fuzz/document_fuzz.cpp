@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary bytes as a .sketch.json document (document_from_json). Loading
 // either succeeds or throws DocumentError (any other exception, a crash or a sanitizer report
 // is a finding). A document that loads satisfies what docs/strokes.md promises (finite numbers,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the libFuzzer targets: a property check that aborts loudly.
 #pragma once
 

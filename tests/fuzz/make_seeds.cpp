@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes the seed corpora of the fuzz targets from tests/data/hid: the raw descriptors, the
 // descriptor+reports framing of decoder_fuzz, and the first lines of each .hid file.
 // usage: make_seeds DATA_DIR OUT_DIR

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared by the mesh reader fuzz targets: what every mesh a reader returns must satisfy.
 #pragma once
 

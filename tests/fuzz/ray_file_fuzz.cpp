@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary bytes as a ray file of `sketch3d-cli raycast` (read_rays, compiled
 // from app/cli/ray_file.cpp). Reading either succeeds or throws UsageError (any other
 // exception, a crash or a sanitizer report is a finding). Every ray read has six finite

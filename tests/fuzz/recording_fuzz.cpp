@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary text as a hid-recorder file. Reading either succeeds or throws
 // HidRecordingError; a recording that reads writes back to text that reads the same; its
 // events decode or throw HidReportError.

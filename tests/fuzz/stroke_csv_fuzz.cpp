@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary bytes as a stroke CSV file (read_stroke_csv). Reading either
 // succeeds or throws StrokeFileError (any other exception, a crash or a sanitizer report is a
 // finding). Every sample read is finite with pressure in 0..1, there are at most

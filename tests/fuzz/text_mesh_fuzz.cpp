@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary bytes as an OBJ file (SKETCH_FUZZ_OBJ) or an OFF file
 // (SKETCH_FUZZ_OFF). Reading either succeeds or throws MeshFileError (any other exception, a
 // crash or a sanitizer report is a finding); a mesh that reads passes check_mesh.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Proves that an installed libsketch works with find_package(sketch) from a separate project.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND}

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds and installs libsketch alone into a fresh prefix, then builds and runs a separate
 # project that finds it with find_package(sketch). Run by ctest with -P.
 foreach(var SOURCE_DIR WORK_DIR GENERATOR)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Runs the sketch3d ParaView plugin tests: pvbatch scripts, serial, under Xvfb where a render
 # view is involved, and on 2 MPI ranks. Usage: run.sh OUTDIR
 # Needs SKETCH_PLUGIN (SketchPlugin.so), SKETCH_CLI (sketch3d-cli, the reference) and

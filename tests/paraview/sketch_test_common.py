@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Helpers shared by the sketch3d pvbatch tests: reading the sketch3d-cli reference files and
 turning fetched vtkPolyData into plain Python lists. No ParaView proxies here."""
 import csv

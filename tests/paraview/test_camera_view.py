@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The camera taken from a render view (the SketchCameraFromView macro, run as ParaView runs a
 macro) gives the same projection as sketch3d-cli with camera.json, and every hit maps back to
 its sample's display coordinates through the view's own renderer. Needs an X display

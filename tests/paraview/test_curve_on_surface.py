@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """SketchCurveOnSurface, serial: a 3D polyline near the dragon (sketch3d-cli's curve, moved off
 the surface) projected to the nearest surface points and along a direction. Nearest points are
 checked against VTK's vtkCellLocator; direction hits must lie on the surface along the ray.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The defaults of a new stroke are libsketch's: the plugin's properties start at the settings
 sketch3d-cli writes into a document when given no option (sketch::StrokeSettings). Sketch.xml's
 default_values are generated from libsketch at configure time; this fails if they diverge."""

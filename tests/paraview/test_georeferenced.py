@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The plugin on a georeferenced scan: the dragon moved to UTM-like coordinates (500000, 4000000,
 100), stored with double-precision points, with the camera and curves moved with it. Stroke
 Projection and Curve On Surface must give the original's answers plus the offset: the same

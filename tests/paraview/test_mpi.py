@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """SketchStrokeProjection (and SketchCurveOnSurface) under `mpiexec -n 2 pvbatch`: the dragon
 is redistributed across the ranks, each rank casts on its piece, the hits are gathered, and the
 result must equal the serial one (serial.json from test_projection.py, curve_serial.json from

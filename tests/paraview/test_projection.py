@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """SketchStrokeProjection, serial: the dragon stroke projected in pvbatch matches
 `sketch3d-cli project` on the same mesh file (hits, points, triangle ids, barycentrics, and the
 fitted curve of its .vtp). Writes serial.json for the MPI test."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """SketchDocumentReader: a document written by sketch3d-cli (one stroke on the dragon, one
 drawing plane) read in pvbatch, against the cli's own VTP export of the same document."""
 import json

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """The projection filters build their surface's mesh and BVH once per change of the surface
 input: changing a filter property re-executes the filter (the output changes) without building
 them again (SurfaceBuilds stays 1); modifying the input (a Transform upstream) builds them once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A fake TabletDevice for tests: it hands out a hid-recorder capture's raw reports as a device
 // would (optionally at the recorded pace), so the session, link and reconnect paths can be
 // tested without hardware. The app's own replay goes through tablet::RecordingPlayer instead.

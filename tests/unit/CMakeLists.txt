@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(sketch_unit_tests
   bbox_test.cpp
   bvh_test.cpp

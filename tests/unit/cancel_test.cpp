@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cancelling the mesh readers and the BVH build midway: they poll their CancelToken as they go
 // and stop at the first poll that says so, long before the end of the work.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Snap-to-surface: nearest points on one triangle, through a MeshBvh, and across a Scene.
 #include <gtest/gtest.h>
 

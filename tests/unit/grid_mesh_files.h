@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Large meshes written as files for the cancellation tests: an n x n grid of quads, each split
 // into two triangles (2 n^2 triangles, (n + 1)^2 vertices), as binary or ASCII PLY, OBJ or OFF.
 #pragma once

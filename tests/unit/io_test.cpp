@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The one number parser and the one parse-error type of every reader.
 #include <gtest/gtest.h>
 
@@ -122,7 +123,8 @@ TEST(ParseError, EveryReaderSaysWhereItsFileIsWrong) {
   const std::string ply_text =
       "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\n"
       "property float y\nproperty float z\nelement face 1\nproperty list uchar int "
-      "vertex_indices\nend_header\n" + std::string(36, '\0') + '\x03' +
+      "vertex_indices\nend_header\n" +
+      std::string(36, '\0') + '\x03' +
       std::string(4, '\0');  // the face's three indices need 12 bytes, 4 are there
   const ParseError ply = error_of([&] { read_ply_buffer(ply_text, "m.ply"); });
   EXPECT_EQ(ply.file(), "m.ply");

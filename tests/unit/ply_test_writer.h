@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Writes small PLY files in memory for the PLY reader's tests: the same elements as ASCII,
 // binary little endian or binary big endian.
 #pragma once

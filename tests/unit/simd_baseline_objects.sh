@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: BSD-3-Clause
 # Fails if an object of libsketch that is not a SIMD kernel translation unit holds an instruction
 # beyond baseline x86-64 (SSE2): SSE3/SSSE3/SSE4.x, POPCNT/LZCNT, BMI, MOVBE, anything VEX
 # or EVEX encoded (v-prefixed SIMD ops, ymm/zmm registers). Not tzcnt: GCC emits "rep bsf" for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The CPU check of the SIMD kernels (src/bvh/simd_support.cpp): on a CPU that lacks a feature of
 // the configured SKETCH_SIMD level, MeshBvh construction refuses with a clear message before
 // anything is built. The check's test hook, SKETCH_TEST_CPU_LACKS, plays the older CPU.

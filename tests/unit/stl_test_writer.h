@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // STL files written in memory for the tests: binary (with any header) and ASCII (with any line
 // ending), from triangle soups or meshes.
 #pragma once

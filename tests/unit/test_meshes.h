@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Small meshes built in code for the unit tests.
 #pragma once
 

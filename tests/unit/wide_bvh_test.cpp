@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The 8-wide BVH, its packet traversal and the stroke caster against the binary tree and brute
 // force: the same closest hit (t and triangle), on random, edge-aimed and stroke-like rays.
 #include <gtest/gtest.h>
@@ -16,8 +17,8 @@
 #include "sketch/bvh/bvh.h"
 #include "sketch/bvh/mesh_bvh.h"
 #include "sketch/bvh/stroke_caster.h"
-#include "sketch/geometry/triangle.h"
 #include "sketch/bvh/wide_bvh.h"
+#include "sketch/geometry/triangle.h"
 #include "test_meshes.h"
 
 namespace sketch {

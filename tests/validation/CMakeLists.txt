@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Validation of sketch's BVH closest hit against CGAL's AABB tree and exact predicates, on
 # CGAL's mesh collection (Debian package libcgal-demo) and on synthetic meshes.
 find_package(CGAL REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Snap-to-surface against CGAL: MeshBvh::closest_point and CGAL's AABB tree closest_point on
 // CGAL's scans, for points spread over each scan's box and points just off its surface. The
 // distances must agree to double rounding; the triangles too, except where the nearest point

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Casting a ray set through sketch's BVH and through the CGAL reference, deciding every
 // disagreement with exact predicates, and the figures the tests print and assert on.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The only CGAL translation unit of the validation tests.
 #include "exact_reference.h"
 

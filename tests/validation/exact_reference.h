@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The reference the BVH is validated against: CGAL's AABB tree over the usable triangles of a
 // mesh, with exact predicates (Exact_predicates_inexact_constructions_kernel) to decide every
 // disagreement. CGAL stays behind this header: only exact_reference.cpp includes it, so only one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The shared ray-set module (tools/ray_sets) checked with exact geometry: edge and vertex rays
 // pass through the point they are aimed at, stroke rays share one eye per stroke, and the same
 // seed gives the same rays while another seed gives others.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Meshes made for the validation: a jittered sphere (closed, irregular float coordinates) and
 // lattice height fields whose coordinates are exact binary fractions, so that edge midpoints
 // are exactly representable and aimed rays pass exactly through edges and vertices.

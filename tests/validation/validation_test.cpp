@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch's BVH closest hit against CGAL's AABB tree, every disagreement decided with exact
 // predicates (see comparison.h for the rules), on CGAL's mesh collection and synthetic meshes.
 // Each TEST prints its table to stdout, so `ctest -L validation -V` shows the figures.

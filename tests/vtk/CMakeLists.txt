@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Checks of the camera contract and of closest hits against VTK itself.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore FiltersSources IOGeometry IOPLY RenderingCore RenderingOpenGL2 InteractionStyle)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The camera contract checked against VTK: our rays pass through the world points VTK's own
 // display-to-world conversion gives, and our closest hit is where vtkCellPicker picks.
 #include <gtest/gtest.h>
@@ -15,8 +16,8 @@
 #include <random>
 
 #include "common/vtk_mesh_adapter.h"
-#include "sketch/camera/camera.h"
 #include "sketch/bvh/mesh_bvh.h"
+#include "sketch/camera/camera.h"
 
 namespace sketch {
 namespace {

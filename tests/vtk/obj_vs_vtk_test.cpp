@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Our OBJ reader checked against vtkOBJReader + to_triangle_mesh: the same triangles, numbered
 // the same way (triangle k is the k-th triangle of the file's polygons, fan-triangulated).
 //

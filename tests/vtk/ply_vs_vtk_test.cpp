@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Our PLY reader against vtkPLYReader + to_triangle_mesh: the same triangles, in the same
 // order, on the same vertices, for every PLY file the project has at hand; and where they
 // differ on purpose (double coordinates), ours keeps the precision VTK's float points lose.

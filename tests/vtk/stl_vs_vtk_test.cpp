@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Our STL reader against vtkSTLReader (default settings: points merged): the same vertices in
 // the same order and the same triangles, for the STL files the project has at hand and for
 // written ones (binary with a "solid" header, ASCII, collapsed triangles, -0).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Cancelling load_mesh on the formats VTK reads (VTP, legacy VTK, STL): the progress observer
 // sets AbortExecute, readers that check it stop early, and every cancelled load throws
 // Cancelled (never an error about the file, never a mesh).

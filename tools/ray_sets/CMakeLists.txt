@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # sketch_ray_sets: the rays that `sketch3d-cli bench` (app/bench), the micro-benchmarks
 # (tests/bench) and the CGAL validation (tests/validation) cast, made by one module with fixed
 # seeds. It depends on libsketch alone, so the validation links it without Qt or VTK and the

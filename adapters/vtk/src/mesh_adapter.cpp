@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "sketch_vtk/mesh_adapter.h"
 
 #include <vtkFloatArray.h>

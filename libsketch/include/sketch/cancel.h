@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Stopping long work from another thread: the mesh readers and the BVH build ask a CancelToken
 // every so often whether to stop, and throw Cancelled when it says so.
 #pragma once

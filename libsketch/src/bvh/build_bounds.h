@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: what the BVH builders know about a range of primitive references, its box and the
 // box of its centres, accumulated with SSE; and the partition that produces both sides' bounds
 // in the same pass over memory, so a node's children need no bounds pass of their own.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/bvh/bvh_builder.h"
 
 #include "build_bounds.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Nearest points: on one triangle, and over a MeshBvh's wide tree.
 #include "sketch/bvh/closest_point.h"
 

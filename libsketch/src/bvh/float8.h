@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: eight floats, one per child slot of a WideNode or one per triangle of a leaf, in one
 // AVX register when the library is compiled for it (SKETCH_SIMD=avx2) and in two SSE registers
 // otherwise, with the few operations the box and triangle tests need. Both give the same results

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/bvh/huge_page_allocator.h"
 
 #include <cstdlib>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: the watertight ray/triangle test (triangle.h) on up to eight triangles of a leaf at
 // once (Float8: one AVX register with SKETCH_SIMD=avx2, two SSE registers otherwise), with
 // exactly the scalar test's arithmetic and answers.

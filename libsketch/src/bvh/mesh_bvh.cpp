@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MeshBvh's build and bookkeeping, compiled for baseline x86-64: the constructor checks the CPU
 // (simd_support.h) before it builds anything; the queries are in mesh_bvh_queries.cpp.
 #include "sketch/bvh/mesh_bvh.h"

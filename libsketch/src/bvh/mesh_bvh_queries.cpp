@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // MeshBvh's ray queries: the SIMD kernel translation unit, the only one of libsketch compiled
 // with SKETCH_SIMD's -march (libsketch/CMakeLists.txt). Reached only through a constructed
 // MeshBvh, whose constructor has checked that the CPU runs them (simd_support.h).

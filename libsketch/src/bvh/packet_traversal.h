@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: closest-hit traversal of a packet of up to 32 rays that leave one origin with the
 // same direction signs, such as consecutive samples of a pen stroke (every ray of a stroke leaves
 // the eye).
@@ -26,8 +27,8 @@
 #include <span>
 
 #include "float8.h"
-#include "sketch/geometry/ray.h"
 #include "sketch/bvh/wide_bvh.h"
+#include "sketch/geometry/ray.h"
 #include "wide_traversal.h"
 
 namespace sketch::detail {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: the builders' primitive references, and the builders over them (bvh_builder.cpp),
 // so MeshBvh can fill the references straight from the mesh without intermediate box arrays.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: the bins of the binned SAH builder (Wald 2007), filled with SSE2: each bin keeps the
 // bounds of the primitive boxes whose centre falls in it, on each of the three axes at once.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "simd_support.h"
 
 #include <cstdlib>
@@ -43,7 +44,7 @@ bool hook_says_lacks(const char* feature) {
 #define SKETCH_REQUIRE(feature)                                                             \
   if (hook_says_lacks(feature) || !__builtin_cpu_supports(feature))                         \
     throw std::runtime_error(std::string("libsketch was built for ") + kLevel.name + " (" + \
-                             kLevel.summary + ") but this CPU lacks " + feature + "; " +    \
+                             kLevel.summary + ") but this CPU lacks " + (feature) + "; " +  \
                              kLevel.fallback);
 #endif
 

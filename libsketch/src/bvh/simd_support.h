@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: the CPU check of the SIMD kernels. Only mesh_bvh_queries.cpp is compiled with
 // SKETCH_SIMD's -march (x86-64-v2 or -v3); the rest of libsketch, this check included, is
 // baseline x86-64, so the check can run, and refuse, on any x86-64 CPU.

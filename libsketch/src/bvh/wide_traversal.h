@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: one ray against the eight child boxes of a WideNode, and the closest-hit and any-hit
 // traversals of a WideBvh. AVX when the library is compiled for it (SKETCH_SIMD=avx2), two SSE
 // halves otherwise; both decode the quantized planes exactly as WideNode::plane does and then
@@ -13,9 +14,9 @@
 #include <limits>
 
 #include "float8.h"
+#include "sketch/bvh/wide_bvh.h"
 #include "sketch/geometry/bbox.h"
 #include "sketch/geometry/ray.h"
-#include "sketch/bvh/wide_bvh.h"
 
 namespace sketch::detail {
 

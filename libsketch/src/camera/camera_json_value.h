@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to libsketch: the camera contract as nlohmann::json values.
 #pragma once
 

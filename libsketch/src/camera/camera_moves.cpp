@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/camera/camera_moves.h"
 
 #include <cmath>

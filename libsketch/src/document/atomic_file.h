@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal: replacing a file atomically, for documents and exports alike.
 #pragma once
 

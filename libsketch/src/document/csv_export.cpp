@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // CSV: one row per evaluated curve point.
 #include <string>
 

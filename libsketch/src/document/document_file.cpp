@@ -1,10 +1,11 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Documents on disk: reading with limits, atomic writing, and checking the mesh files.
 #include <fstream>
 #include <sstream>
 
 #include "atomic_file.h"
-#include "sketch/mesh/content_hash.h"
 #include "sketch/document/document.h"
+#include "sketch/mesh/content_hash.h"
 
 namespace sketch {
 

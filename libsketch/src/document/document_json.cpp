@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The .sketch.json text of a document (see docs/strokes.md and docs/sketch.schema.json).
 #include <cmath>
 #include <limits>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to libsketch: what every export needs: the evaluated curve points of each stroke.
 #pragma once
 

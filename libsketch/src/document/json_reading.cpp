@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "json_reading.h"
 
 #include <cmath>
@@ -5,7 +6,9 @@
 
 namespace sketch::json_reading {
 
-void fail(const std::string& place, const std::string& what) { throw ShapeError(place, what); }
+void fail(const std::string& place, const std::string& what) {
+  throw ShapeError(place, what);
+}
 
 ParseError parse_error(const std::string& name, const ShapeError& e) {
   if (e.place().empty()) return ParseError(name, e.message());

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to libsketch: reading nlohmann::json values with errors that say where and what.
 #pragma once
 

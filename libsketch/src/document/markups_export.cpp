@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // 3D Slicer markups JSON (.mrk.json, schema v1.0.3): one open curve ("Curve") per piece.
 #include <nlohmann/json.hpp>
 

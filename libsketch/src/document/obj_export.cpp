@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Wavefront OBJ: vertices and polyline (`l`) elements, one object per stroke.
 #include <string>
 

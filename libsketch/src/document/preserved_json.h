@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Private to libsketch: the JSON objects of a loaded document, kept to merge into on save so
 // that keys this version does not know survive.
 #pragma once

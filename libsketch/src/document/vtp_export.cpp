@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // VTK XML PolyData, written as plain ASCII text (no VTK needed).
 #include <cstdint>
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/geometry/affine_transform.h"
 
 #include <cmath>

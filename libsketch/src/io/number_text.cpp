@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/io/number_text.h"
 
 #include <algorithm>
@@ -61,7 +62,11 @@ NumberText read_floating(std::string_view text, F& value) {
 
 }  // namespace
 
-NumberText read_number(std::string_view text, double& value) { return read_floating(text, value); }
-NumberText read_number(std::string_view text, float& value) { return read_floating(text, value); }
+NumberText read_number(std::string_view text, double& value) {
+  return read_floating(text, value);
+}
+NumberText read_number(std::string_view text, float& value) {
+  return read_floating(text, value);
+}
 
 }  // namespace sketch

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/mesh/content_hash.h"
 
 #include <cstdio>

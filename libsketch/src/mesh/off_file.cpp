@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/mesh/off_file.h"
 
 #include <cmath>
@@ -110,7 +111,7 @@ TriangleMesh read_off(std::istream& in, const std::string& name, const CancelTok
     std::size_t n = 0;
     lines.require(parse(tok[0], n), "face " + std::to_string(f) + ": expected a vertex count");
     lines.require(n < tok.size(), "face " + std::to_string(f) + ": has fewer than " +
-                                           std::to_string(n) + " vertex indices");
+                                      std::to_string(n) + " vertex indices");
     poly.resize(n);
     for (std::size_t j = 0; j < n; ++j) {
       lines.require(parse(tok[j + 1], poly[j]) && poly[j] < nv,

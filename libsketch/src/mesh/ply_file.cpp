@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/mesh/ply_file.h"
 
 #include <algorithm>
@@ -112,9 +113,9 @@ class BinaryBody {
 
   [[noreturn]] void truncated(const Element& e, std::uint64_t item, const Property& prop,
                               const std::string& detail = "") const {
-    throw ParseError::ends_at(name_, static_cast<std::uint64_t>(end_ - begin_),
-                              "inside " + item_name(e, item) + " (property '" + prop.name + "'" +
-                        detail + ")");
+    throw ParseError::ends_at(
+        name_, static_cast<std::uint64_t>(end_ - begin_),
+        "inside " + item_name(e, item) + " (property '" + prop.name + "'" + detail + ")");
   }
 
   /// For an element without lists whose items do not all fit: names the first one cut off.
@@ -486,8 +487,7 @@ class AsciiBody {
           indices_.push_back(static_cast<std::uint32_t>(index));
         } else {
           double v = 0;
-          if (read_number(it, v) == NumberText::not_a_number)
-            not_a_number(e, item, prop, it);
+          if (read_number(it, v) == NumberText::not_a_number) not_a_number(e, item, prop, it);
         }
       }
     }

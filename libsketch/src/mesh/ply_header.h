@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal to the PLY reader: the header (elements, their properties, the roles the reader
 // gives them) and the wording of the reader's error messages.
 #pragma once

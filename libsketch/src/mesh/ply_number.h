@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Internal to the PLY reader: the scalar types a PLY file may declare, decoding them from raw
 // bytes in either byte order, and parsing them from ASCII tokens.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/mesh/stl_file.h"
 
 #include <algorithm>
@@ -184,15 +185,16 @@ TriangleMesh read_binary(std::string_view bytes, const std::string& name,
     const std::uint64_t item = (bytes.size() - kBodyOffset) / kRecordBytes;
     throw ParseError::ends_at(name, bytes.size(),
                               "inside triangle " + std::to_string(item) + " of " +
-                        std::to_string(count) + " (a binary STL of " + std::to_string(count) +
-                        " triangles has " + std::to_string(expected) + " bytes)");
+                                  std::to_string(count) + " (a binary STL of " +
+                                  std::to_string(count) + " triangles has " +
+                                  std::to_string(expected) + " bytes)");
   }
   if (bytes.size() > expected)
-    throw ParseError::at_byte(name, kHeaderBytes,
-                              "the triangle count says " + std::to_string(count) +
-                        " triangles, which take " + std::to_string(expected) +
-                        " bytes, but the file has " + std::to_string(bytes.size()) +
-                        " (and it is not ASCII STL: it does not start with 'solid' as text)");
+    throw ParseError::at_byte(
+        name, kHeaderBytes,
+        "the triangle count says " + std::to_string(count) + " triangles, which take " +
+            std::to_string(expected) + " bytes, but the file has " + std::to_string(bytes.size()) +
+            " (and it is not ASCII STL: it does not start with 'solid' as text)");
   CancelPoll poll(cancel);
   StlMesh mesh(count, cancel);
   for (std::uint64_t k = 0; k < count; ++k) {
@@ -204,9 +206,10 @@ TriangleMesh read_binary(std::string_view bytes, const std::string& name,
         const std::size_t at = record + 12 + 12 * j + 4 * a;  // after the normal
         const double v = load_float_le(bytes.data() + at);
         if (beyond_max_coordinate(v))
-          throw ParseError::at_byte(name, at, "triangle " +
-                              std::to_string(k) + " of " + std::to_string(count) + ", vertex " +
-                              std::to_string(j + 1) + ": " + too_large(v));
+          throw ParseError::at_byte(name, at,
+                                    "triangle " + std::to_string(k) + " of " +
+                                        std::to_string(count) + ", vertex " +
+                                        std::to_string(j + 1) + ": " + too_large(v));
         corners[j][a] = v;
       }
     mesh.add(corners);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Schneider's fitting algorithm, written from its description in Graphics Gems (1990):
 // chord-length parameters; least-squares placement of the two inner control points along
 // fixed end tangents; Newton-Raphson reparameterisation while the error is close; otherwise a

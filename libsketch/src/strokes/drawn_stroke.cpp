@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/strokes/drawn_stroke.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Scene::snap: the nearest point of the scene's meshes to a world point.
 #include <cmath>
 #include <numbers>

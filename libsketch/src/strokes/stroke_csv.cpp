@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/strokes/stroke_csv.h"
 
 #include <cmath>
@@ -58,7 +59,8 @@ std::vector<PenSample> read_stroke_csv(std::istream& in, const std::string& name
       if (it == column.end()) return fallback;
       const std::string& c = cells[it->second];
       double v = 0;
-      if (read_number(c, v) != NumberText::ok) fail(std::string(key) + ": '" + c + "' is not a number");
+      if (read_number(c, v) != NumberText::ok)
+        fail(std::string(key) + ": '" + c + "' is not a number");
       if (!std::isfinite(v)) fail(std::string(key) + ": '" + c + "' is not finite");
       return v;
     };

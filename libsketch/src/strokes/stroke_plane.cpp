@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/strokes/stroke_plane.h"
 
 #include <vector>

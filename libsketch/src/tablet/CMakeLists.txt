@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The tablet layer of libsketch: HID descriptors, report decoding, .hid recordings, area
 # mapping, pressure curves and the device-independent session. No hidapi, no file or device
 # I/O beyond reading/writing .hid streams.

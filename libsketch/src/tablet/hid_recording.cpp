@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/tablet/hid_recording.h"
 
 #include <cinttypes>
@@ -63,7 +64,8 @@ class LineParser {
       if (out.size() == len)
         fail(std::string(what) + " has more than the " + std::to_string(len) +
              " bytes its length says");
-      out.push_back(std::uint8_t(t.size() == 1 ? digit(t[0], 16) : digit(t[0], 16) * 16 + digit(t[1], 16)));
+      out.push_back(
+          std::uint8_t(t.size() == 1 ? digit(t[0], 16) : digit(t[0], 16) * 16 + digit(t[1], 16)));
     }
     if (out.size() != len)
       fail(std::string(what) + " length says " + std::to_string(len) + " bytes but " +

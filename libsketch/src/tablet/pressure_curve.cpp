@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/tablet/pressure_curve.h"
 
 #include <algorithm>

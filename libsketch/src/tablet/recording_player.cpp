@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/tablet/recording_player.h"
 
 #include "sketch/tablet/hid_descriptor.h"

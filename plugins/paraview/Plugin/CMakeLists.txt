@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 paraview_add_plugin(SketchPlugin
   VERSION "${PROJECT_VERSION}"
   MODULES SketchFilters

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # sketch_stroke_defaults(): sets SKETCH_DEFAULT_<NAME> (TOLERANCE_PX, WIDTH_PX, ...) to
 # libsketch's defaults of a new stroke by compiling and running stroke_defaults.cpp against
 # libsketch's headers. CMake runs again when stroke.h or exports.h changes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Prints libsketch's defaults of a new stroke as CMake set() commands, so that the plugin's
 // Sketch.xml (default_values) is generated from the one place they are written:
 // sketch::StrokeSettings and sketch::ExportOptions. Run at configure time (try_run).

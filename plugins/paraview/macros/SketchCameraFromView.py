@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 """sketch3d macro: copy the active view's camera into the active Sketch Stroke Projection.
 
 Add it once with Macros > Import new macro... (ParaView copies it into its macros folder); then

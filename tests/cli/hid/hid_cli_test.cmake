@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CLI tests of `sketch3d-cli hid replay`: run as
 #   cmake -DCLI=<sketch3d-cli> -DDATA=<tests/data/hid> -DWORK=<scratch dir> -P hid_cli_test.cmake
 file(MAKE_DIRECTORY ${WORK})

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # sketch3d-cli project / fit / export as a user runs them, and the VTP export read back by VTK.
 add_executable(sketch_cli_strokes_tests strokes_cli_test.cpp georeferenced_test.cpp
   project_bench_test.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Georeferenced scans: the same drawing on the armadillo and on copies of it moved by offsets up
 // to 1e7 (UTM-like coordinates), through sketch3d-cli as a user runs it. Each copy must give
 // the drawing of the original plus the offset: the same hits and misses, the same triangles on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli project --bench N: it runs N times and says so, or says why it cannot.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The VTP export, written by libsketch as plain text, read back by VTK's own reader.
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>

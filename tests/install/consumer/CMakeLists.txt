@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # A project outside the tree that uses an installed libsketch.
 cmake_minimum_required(VERSION 3.22)
 project(sketch_consumer CXX)

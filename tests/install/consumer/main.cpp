@@ -1,7 +1,8 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Casts a camera ray at a two-triangle square through the installed library; exits 0 when the
 // hit is where geometry says.
-#include <sketch/camera/camera.h>
 #include <sketch/bvh/mesh_bvh.h>
+#include <sketch/camera/camera.h>
 
 #include <cmath>
 #include <cstdio>

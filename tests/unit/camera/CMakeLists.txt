@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The camera's moves: orbit, pan, dolly, framing a box, the standard views.
 add_executable(sketch_camera_tests
   camera_moves_test.cpp

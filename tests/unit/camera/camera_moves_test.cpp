@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The camera's moves (sketch/camera/camera_moves.h) against frames worked out by hand, and
 // their invariants: an orthonormal frame, the eye's distance kept by an orbit, the box framed.
 #include <gtest/gtest.h>

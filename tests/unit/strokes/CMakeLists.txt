@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Strokes into 3D curves: scene, projection, fitting, attachment, documents, exports.
 add_executable(sketch_strokes_tests
   active_plane_test.cpp

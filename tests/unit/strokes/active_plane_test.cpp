@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The active-plane rule: which surfaces a stroke may land on (on_active_plane), and the strokes
 // it gives when projected onto a scene with several planes.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Picking a stroke under the pointer (Select and Erase): stroke_under_pointer on curves whose
 // display distance from the pick is known by construction.
 #include <gtest/gtest.h>

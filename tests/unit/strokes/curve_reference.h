@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What the exports must hold, worked out here from a curve's control points and the documented
 // contract, not through libsketch's own evaluation (evaluate_curve, ExportOptions):
 // docs/strokes.md, "Exports": "The curve of each piece is evaluated at 8 steps per Bézier segment
@@ -10,8 +11,8 @@
 #include <cstddef>
 #include <vector>
 
-#include "sketch/strokes/curve.h"
 #include "sketch/geometry/vec.h"
+#include "sketch/strokes/curve.h"
 
 namespace sketch::testing {
 

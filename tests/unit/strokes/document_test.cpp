@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -6,8 +7,8 @@
 #include <sstream>
 
 #include "schema_check.h"
-#include "sketch/mesh/content_hash.h"
 #include "sketch/document/document.h"
+#include "sketch/mesh/content_hash.h"
 #include "sketch/mesh/off_file.h"
 #include "strokes_test_support.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Making drawing planes (sketch/geometry/plane_construction.h) and fitting one to a stroke
 // (sketch/strokes/stroke_plane.h), checked against planes worked out by hand.
 #include <gtest/gtest.h>

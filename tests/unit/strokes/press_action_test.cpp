@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What a press does in the view (press_action): one table for the mouse, the pen's tip and its
 // eraser end, in every tool.
 #include <gtest/gtest.h>

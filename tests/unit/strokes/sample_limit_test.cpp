@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One limit on the samples of a stroke, with one message, for stroke files (CSV) and documents.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A small checker for the subset of JSON Schema the tests use: type (string or list), required,
 // properties, additionalProperties (false or a schema), items (schema), prefixItems,
 // minItems/maxItems, enum, const, minimum/maximum, pattern-free; "$ref" to "#/$defs/NAME";

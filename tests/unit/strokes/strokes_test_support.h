@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Shared scenes, cameras and strokes for the stroke tests.
 #pragma once
 
@@ -7,10 +8,10 @@
 #include <vector>
 
 #include "sketch/camera/camera.h"
-#include "sketch/strokes/curve_fitting.h"
-#include "sketch/mesh/mesh.h"
-#include "sketch/strokes/stroke.h"
 #include "sketch/geometry/vec.h"
+#include "sketch/mesh/mesh.h"
+#include "sketch/strokes/curve_fitting.h"
+#include "sketch/strokes/stroke.h"
 
 namespace sketch::testing {
 

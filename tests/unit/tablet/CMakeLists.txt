@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(sketch_tablet_tests
   area_mapping_test.cpp
   descriptor_summary_test.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Tablet area -> display mapping (letterbox, stretch, rotation, sub-area) and pressure curves.
 #include "sketch/tablet/area_mapping.h"
 

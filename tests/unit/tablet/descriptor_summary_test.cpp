@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cross-check with a second, independent descriptor walker: every .hid file in tests/data/hid
 // carries the summary that the data set's tools/hidsummary.py printed (application collections,
 // report IDs and sizes, pen fields). Our parser must agree with all of it.

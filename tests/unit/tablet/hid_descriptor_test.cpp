@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The report-descriptor parser on hand-written descriptors: every item kind, and hostile input.
 #include "sketch/tablet/hid_descriptor.h"
 

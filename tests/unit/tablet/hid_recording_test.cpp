@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The hid-recorder text format: reading the real captures, writing, and bad files.
 #include "sketch/tablet/hid_recording.h"
 

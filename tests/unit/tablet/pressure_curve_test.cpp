@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // PressureCurve as the app keeps it: its kinds, control points and settings text.
 #include "sketch/tablet/pressure_curve.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The nine real tablets of tests/data/hid: field maps and recorded events against the facts
 // tests/data/hid/SOURCES.md lists for each descriptor.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // RecordingPlayer: the one replay path. Its reports must be exactly what ReportDecoder makes of
 // each event, timed from the first event, with undecodable events skipped (counted) or thrown.
 #include "sketch/tablet/recording_player.h"
@@ -12,7 +13,8 @@ namespace sketch::tablet {
 namespace {
 
 HidRecording shifted(HidRecording rec, std::int64_t offset_us) {
-  for (HidEvent& e : rec.events) e.time_us += offset_us;
+  for (HidEvent& e : rec.events)
+    e.time_us += offset_us;
   return rec;
 }
 
@@ -54,7 +56,8 @@ TEST(RecordingPlayer, SkipsOrThrowsOnAnEventTheDescriptorCannotDecode) {
   rec.events[1].data.resize(1);  // shorter than any report the descriptor declares
   {
     RecordingPlayer player(rec);  // skip, as a live session does
-    while (!player.done()) player.play_next();
+    while (!player.done())
+      player.play_next();
     EXPECT_EQ(player.bad_reports(), 1u);
     EXPECT_EQ(player.played(), rec.events.size());
   }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The report decoder and encoder: bit-exact extraction, normalisation rules, hostile reports,
 // and our own recordings (known pen paths encoded through the real descriptors) decoded back.
 #include <gtest/gtest.h>

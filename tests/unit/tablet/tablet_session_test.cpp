@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The session over a fake device (a recording): strokes, unplugging mid-stroke, stopping, and
 // reports that do not fit the descriptor.
 #include "sketch/tablet/tablet_session.h"

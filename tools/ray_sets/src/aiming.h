@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Aiming a ray exactly at a float point, as the validation's edge and vertex rays are aimed.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Rays aimed at shared edges: the benchmark's (from the front, they all hit) and the
 // validation's (from either side, exactly through a float point of the edge).
 #include <algorithm>

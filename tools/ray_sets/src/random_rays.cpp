@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Random and mixed rays.
 #include "ray_sets/ray_set.h"
 #include "sampling.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "ray_sets/ray_set.h"
 
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What every ray generator draws from: one random stream (mt19937_64 with fixed-point uniforms,
 // the same on every platform), the mesh's bounding sphere, and cameras looking at it.
 #pragma once

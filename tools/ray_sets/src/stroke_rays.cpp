@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Stroke rays: one camera per stroke, its samples along a smooth curve over the mesh.
 #include <algorithm>
 #include <cmath>

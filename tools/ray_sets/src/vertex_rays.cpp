@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Rays aimed exactly at vertices that two or more usable triangles share.
 #include "aiming.h"
 #include "ray_sets/ray_set.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one place where VTK polygon data and libsketch meshes meet, shared by the app (system
 // VTK) and the ParaView plugin (ParaView's VTK): adapters/vtk/CMakeLists.txt builds it against
 // whichever VTK its caller found.

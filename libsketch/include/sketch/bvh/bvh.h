@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A bounding volume hierarchy in one flat array, and its traversal.
 //
 // Layout: nodes[0] is the root. An inner node's children are nodes[first] and nodes[first + 1]
@@ -11,8 +12,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "sketch/geometry/bbox.h"
 #include "sketch/bvh/huge_page_allocator.h"
+#include "sketch/geometry/bbox.h"
 
 namespace sketch {
 

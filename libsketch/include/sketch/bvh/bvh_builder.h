@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // BVH builders. Like madmann91/bvh v2, builders see only primitive boxes and centres, never
 // triangles; both produce the flat layout of bvh.h.
 #pragma once
@@ -5,9 +6,9 @@
 #include <cstdint>
 #include <span>
 
-#include "sketch/geometry/bbox.h"
 #include "sketch/bvh/bvh.h"
 #include "sketch/cancel.h"
+#include "sketch/geometry/bbox.h"
 
 namespace sketch {
 

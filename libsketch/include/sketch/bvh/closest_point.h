@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Nearest points on triangles and meshes: the one snap-to-surface query of libsketch.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // An allocator for the large arrays a ray query walks at random (BVH nodes, leaf triangles):
 // blocks of 2 MiB or more are aligned to 2 MiB and offered to the kernel for transparent huge
 // pages (madvise MADV_HUGEPAGE on Linux), so a query's scattered loads do not each miss the TLB.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A triangle mesh with its BVH: closest-hit and any-hit ray queries.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Casting the samples of a pen stroke. Consecutive samples come from one eye and land close
 // together. One sample at a time (as the pen moves), each ray first tests the leaf where the
 // previous one hit, and a hit there bounds the search. A whole stroke at once (a replay, a

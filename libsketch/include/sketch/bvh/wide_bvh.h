@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // An 8-wide BVH collapsed from the binary tree of bvh.h, for SIMD traversal, with compressed
 // nodes.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The camera contract of DESIGN.md: vtkCamera parameters, display coordinates in pixels with the
 // origin at the viewport's bottom-left corner, and the ray through any display point.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The camera contract's JSON form (DESIGN.md): camera.json files and every stroke's camera.
 #pragma once
 

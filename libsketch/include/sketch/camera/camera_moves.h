@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Moving the view's camera the way sketch3d's users expect, as pure maths on the camera
 // contract: orbit about the focal point, pan, dolly, frame a box, and the standard views. The
 // app's VTK camera only takes the results (app/gui/camera_controller.cpp).

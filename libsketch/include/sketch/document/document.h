@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The sketch3d document (.sketch.json, DESIGN.md): meshes, planes and strokes; loading with
 // clear errors, atomic saving, and keys from newer writers kept.
 #pragma once
@@ -8,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "sketch/io/parse_error.h"
 #include "sketch/geometry/affine_transform.h"
-#include "sketch/strokes/drawn_stroke.h"
 #include "sketch/geometry/plane.h"
+#include "sketch/io/parse_error.h"
+#include "sketch/strokes/drawn_stroke.h"
 
 namespace sketch {
 

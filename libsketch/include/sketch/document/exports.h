@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Exporting a document's curves: VTK XML PolyData, Wavefront OBJ, CSV and 3D Slicer markups.
 #pragma once
 

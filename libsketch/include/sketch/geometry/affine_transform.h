@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Affine transforms of 3D space: where a mesh sits in the world (rotation, scale, shear and
 // translation; no projection).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Axis-aligned bounding boxes and the ray/box slab test used by BVH traversal.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Drawing planes: an infinite plane through a point, or a bounded rectangle on it.
 #pragma once
 

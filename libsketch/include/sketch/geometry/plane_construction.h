@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Making drawing planes: the plane a new document starts with, a plane turned to a normal, moved
 // through a point, facing the view, or standing along a surface normal. (Fitting a plane to
 // points is fit_plane in plane.h; to a stroke, fit_plane_to_stroke in strokes/stroke_plane.h.)

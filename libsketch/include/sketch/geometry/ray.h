@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A ray p(t) = origin + t * direction, valid for t in (t_min, t_max).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Ray/triangle intersection: the reference (Cramer's rule) and the production watertight test.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Small fixed-size vectors: the one arithmetic vocabulary of libsketch.
 #pragma once
 

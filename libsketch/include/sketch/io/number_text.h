@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reading a number from text: the one number parser of every reader (meshes, strokes, rays,
 // the command line). The whole text must be the number. Decimal as std::from_chars reads it
 // ("nan" and "inf" are numbers: callers that refuse them say so), with one leading '+'

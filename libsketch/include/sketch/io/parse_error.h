@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The one error every reader of libsketch (and of the programs over it) throws for a file it
 // cannot read: which file, where in it (a line, a byte offset or a JSON path, when known) and
 // what is wrong. Its what() is the message a user sees: "FILE:LINE: what", "FILE: byte N: what",
@@ -15,7 +16,7 @@ namespace sketch {
 class ParseError : public std::runtime_error {
  public:
   /// A problem with the file as a whole (empty, cannot be opened, wrong kind).
-  ParseError(std::string file, std::string message);
+  ParseError(const std::string& file, const std::string& message);
 
   static ParseError at_line(std::string file, std::size_t line, std::string message);
   static ParseError at_byte(std::string file, std::uint64_t offset, std::string message);
@@ -34,7 +35,7 @@ class ParseError : public std::runtime_error {
 
  private:
   ParseError(std::string file, std::size_t line, std::optional<std::uint64_t> byte,
-             std::string json_path, std::string message, std::string what);
+             std::string json_path, std::string message, const std::string& what);
 
   std::string file_;
   std::size_t line_ = 0;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Content hashes of mesh files, recorded in documents to notice a mesh that changed.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Triangle meshes as the core sees them: float positions relative to a double origin, and
 // index triples.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The error every mesh reader throws: the message names the file, where in it (line or byte
 // offset) and what is wrong.
 #pragma once

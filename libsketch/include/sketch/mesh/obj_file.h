@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reading Wavefront OBJ meshes in double precision.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reading Object File Format (.off) meshes, the format of CGAL's mesh collection.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reading PLY meshes (ASCII, binary little and big endian) in the precision the file has.
 #pragma once
 

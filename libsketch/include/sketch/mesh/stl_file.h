@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reading STL meshes (binary and ASCII), with identical vertices merged so that the surface is
 // connected, as VTK's vtkSTLReader makes it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The active plane: which surfaces a stroke may land on, given its placement and the drawing
 // plane the user chose. One rule for the app, the CLI and the plugin.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Cubic Bézier segments in 3D.
 #pragma once
 

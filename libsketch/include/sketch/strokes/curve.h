@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The 3D curve of a stroke: fitted Bézier segments with pressure, in pieces; and the pipeline
 // from projected samples to it (resample, smooth, fit).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Fitting piecewise cubic Béziers to points by least squares (Schneider, "An Algorithm for
 // Automatically Fitting Digitized Curves", Graphics Gems, 1990).
 #pragma once

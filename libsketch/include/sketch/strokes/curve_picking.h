@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Picking a stroke with the pointer: which stroke's curve passes under a display point.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A stroke with everything derived from it: its projected points, its curve, and how it looks
 // (width, colour, label). What a document stores for each stroke.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One sample of pen or mouse input, in display coordinates (DESIGN.md camera contract).
 #pragma once
 

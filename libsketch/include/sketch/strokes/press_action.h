@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // What pressing does in the view: draw, erase, select, move the camera or the plane, by the
 // tool chosen, what is pressed (the mouse, the pen's tip or its eraser end) and which button.
 // One rule for the mouse, Qt's tablet events and raw HID pens.

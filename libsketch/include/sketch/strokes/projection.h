@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Projecting a stroke into the scene: one point per sample (or a miss), grouped into pieces.
 #pragma once
 

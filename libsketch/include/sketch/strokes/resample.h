@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Resampling a 3D polyline at equal arc-length steps, carrying pen pressure along.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The drawing surfaces: drawing planes and meshes (mesh + BVH + transform), and the closest hit
 // of a ray across them.
 #pragma once
@@ -9,11 +10,11 @@
 #include <span>
 #include <vector>
 
-#include "sketch/geometry/affine_transform.h"
-#include "sketch/mesh/mesh.h"
 #include "sketch/bvh/mesh_bvh.h"
+#include "sketch/geometry/affine_transform.h"
 #include "sketch/geometry/plane.h"
 #include "sketch/geometry/ray.h"
+#include "sketch/mesh/mesh.h"
 #include "sketch/strokes/surface_hit.h"
 
 namespace sketch {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Smoothing a polyline while keeping its ends (and any pinned points) where they are.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A stroke as drawn: every raw pen sample, the camera at drawing time and the settings used.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The drawing plane of a stroke: the plane fitted to the points a stroke was placed at.
 #pragma once
 

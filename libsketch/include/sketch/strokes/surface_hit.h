@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Where a ray meets a drawing surface of a Scene.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Mapping the tablet's active area (u, v in 0..1, origin top-left, v down) onto a region of the
 // display (DESIGN.md camera contract: pixels, origin bottom-left, y up).
 #pragma once

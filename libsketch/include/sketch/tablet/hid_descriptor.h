@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // HID report descriptors (Device Class Definition for HID 1.11, section 6.2.2): the item stream
 // parsed into collections and report fields, with every global and local item resolved.
 #pragma once

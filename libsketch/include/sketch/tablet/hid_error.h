@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Errors of the tablet layer: every one carries a message that says what is wrong and where.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // hid-tools' hid-recorder text format (.hid): captures made with hid-recorder replay here, and
 // ours replay with hid-replay.
 //

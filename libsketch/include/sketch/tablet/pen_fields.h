@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Where the pen values live in a device's input reports: the field map of the digitizer
 // collections (usage page 0x0D) that carry Generic Desktop X and Y.
 #pragma once

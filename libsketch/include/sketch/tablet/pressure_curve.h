@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Pressure curves: the response from normalised device pressure (0..1) to stroke pressure (0..1).
 #pragma once
 

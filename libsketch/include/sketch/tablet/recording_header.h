@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The header of a new .hid recording of a device: its descriptor, name and ids, and a summary
 // of the pen fields as comments (what hid-recorder users expect to find at the top).
 #pragma once

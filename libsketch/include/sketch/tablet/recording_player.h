@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Playing a .hid recording as pen reports: the one replay path of the app (paced by a timer on
 // the UI thread) and of `sketch3d-cli hid replay` (all at once). It decodes each event with the
 // recording's own descriptor and times it from the recording's first event.

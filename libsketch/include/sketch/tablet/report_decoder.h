@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bit-exact extraction of pen values from input reports, with the field map of a descriptor.
 #pragma once
 

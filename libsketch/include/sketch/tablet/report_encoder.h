@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The inverse of the decoder: builds input reports from pen states, for synthetic recordings
 // and tests (encode, write .hid, read back, decode: the same values).
 #pragma once

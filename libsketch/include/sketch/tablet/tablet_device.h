@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The abstract tablet device: what the session needs from hardware. The hidapi implementation
 // lives in app/common/hidapi_device.h; tests use RecordingDevice (recording_device.h).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // One decoded pen (or touch) report, in the tablet's own frame.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A live tablet: reads reports from a TabletDevice on its own thread, decodes them and turns
 // tip-down/tip-up into strokes. When the device goes away (unplugged) the stroke in progress is
 // finished and the caller is told; the session then ends cleanly.

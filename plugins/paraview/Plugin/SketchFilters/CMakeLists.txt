@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The filters and readers, as one VTK module linked into the plugin. The helpers (surfaces, their
 # cache, curves as polydata, MPI reduction) are private sources of the same module; the
 # vtkPolyData <-> TriangleMesh adapter is the app's (adapters/vtk).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The plugin's strokes and curves as VTK data: pen samples and 3D polylines read from
 // polydata, projected points and fitted curves written as polydata with the arrays documented
 // in docs/paraview.md. (Surfaces go through the shared adapter, adapters/vtk.)

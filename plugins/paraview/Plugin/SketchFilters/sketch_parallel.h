@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The MPI side of the filters. Each rank queries its own piece of the surface; the triangles
 // each rank found (its closest hit or nearest point for every query) are gathered on every
 // rank, and the query is run again on those candidates alone. The whole mesh's answer is the

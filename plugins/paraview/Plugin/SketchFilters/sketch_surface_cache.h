@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A filter's surface input as a mesh with its BVH, kept between executions: converting the
 // surface and building its BVH are the costly steps, and changing a filter property (a width,
 // a distance, the camera) does not change them. They are done again only when the input is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "sketch_surface_piece.h"
 
 #include <vtkCellData.h>

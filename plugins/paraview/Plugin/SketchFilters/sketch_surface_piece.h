@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A rank's piece of a filter's surface input as a sketch::TriangleMesh (through the shared
 // adapter, adapters/vtk) with the global id of every triangle.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class vtkSketchCurveOnSurface
  * @brief Projects existing 3D polylines onto a surface and fits curves on it.

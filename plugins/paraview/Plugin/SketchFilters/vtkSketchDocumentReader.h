@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class vtkSketchDocumentReader
  * @brief Reads a sketch3d document (`*.sketch.json`): its fitted curves and drawing planes.

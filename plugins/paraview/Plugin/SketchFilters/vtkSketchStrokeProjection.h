@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class vtkSketchStrokeProjection
  * @brief Projects a pen stroke (display coordinates) onto a surface and fits a 3D curve.

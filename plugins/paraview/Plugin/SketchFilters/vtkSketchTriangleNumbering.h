@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 /**
  * @class vtkSketchTriangleNumbering
  * @brief Records the sketch3d triangle numbering of a surface as a cell array.

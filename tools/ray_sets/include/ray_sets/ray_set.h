@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rays that `sketch3d-cli bench`, the micro-benchmarks and the CGAL validation cast, made in
 // one place with fixed seeds so that every run and every engine sees the same ones:
 //   stroke: strokes of 1000 samples, each from one eye through a smooth screen curve that stays

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The edges of a mesh that two or more usable triangles share: where the edge and vertex rays aim.
 #pragma once
 
