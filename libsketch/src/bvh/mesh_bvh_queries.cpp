@@ -3,6 +3,7 @@
 // with SKETCH_SIMD's -march (libsketch/CMakeLists.txt). Reached only through a constructed
 // MeshBvh, whose constructor has checked that the CPU runs them (simd_support.h).
 #include <algorithm>
+#include <memory>
 #include <new>
 #include <vector>
 
@@ -136,8 +137,16 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
   // stays in cache, else collected and cast together through the stream, which overlaps their
   // cache misses.
   const bool stream_lone = query_bytes() >= kStreamWorthBytes;
-  std::vector<std::size_t> lone;
-  std::vector<Ray> lone_rays;
+  // Room for every ray up front, filled by index: growing a std::vector here would instantiate
+  // vector code that baseline objects define too, and the linker might keep this file's -march
+  // copy for them (tests/unit/simd_baseline_objects.sh refuses such shared symbols).
+  std::unique_ptr<std::size_t[]> lone;
+  std::unique_ptr<Ray[]> lone_rays;
+  std::size_t lone_count = 0;
+  if (stream_lone) {
+    lone.reset(new std::size_t[rays.size()]);
+    lone_rays.reset(new Ray[rays.size()]);
+  }
   detail::traverse_wide_packets(
       wide_, rays,
       [&](int lane, std::size_t first, int count) {
@@ -159,13 +168,14 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
           out[i] = closest_hit(rays[i]);
           return;
         }
-        lone.push_back(i);
-        lone_rays.push_back(rays[i]);
+        lone[lone_count] = i;
+        lone_rays[lone_count] = rays[i];
+        ++lone_count;
       });
-  if (lone.empty()) return;
-  std::vector<std::optional<MeshHit>> lone_hits(lone.size());
-  closest_hits(lone_rays, lone_hits);
-  for (std::size_t k = 0; k < lone.size(); ++k)
+  if (lone_count == 0) return;
+  std::vector<std::optional<MeshHit>> lone_hits(lone_count);
+  closest_hits(std::span<const Ray>(lone_rays.get(), lone_count), lone_hits);
+  for (std::size_t k = 0; k < lone_count; ++k)
     out[lone[k]] = lone_hits[k];
 }
 
