@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: arbitrary bytes as a ray file of `sketch3d-cli raycast` (read_rays, compiled
-// from app/cli/ray_file.cpp). Reading either succeeds or throws UsageError (any other
+// from app/cli/ray_file.cpp). Reading either succeeds or throws ParseError (any other
 // exception, a crash or a sanitizer report is a finding). Every ray read has six finite
 // numbers within +-kMaxCoordinate and a non-zero direction, there are no more rays than lines,
 // and the rays written back out ('%.17g', with a comment and a blank line) read back exactly.
@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/arguments.h"
 #include "cli/ray_file.h"
 #include "fuzz_common.h"
+#include "sketch/io/parse_error.h"
 #include "sketch/mesh/mesh.h"
 
 namespace {
@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     std::istringstream in(text);
     rays = sketch::cli::read_rays(in, "fuzz.rays");
-  } catch (const sketch::cli::UsageError&) {
+  } catch (const sketch::ParseError&) {
     return 0;
   }
   std::size_t lines = 0;
@@ -53,7 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   try {
     std::istringstream in(written);
     again = sketch::cli::read_rays(in, "saved.rays");
-  } catch (const sketch::cli::UsageError& e) {
+  } catch (const sketch::ParseError& e) {
     std::fprintf(stderr, "written rays do not read back: %s\n", e.what());
     FUZZ_CHECK(!"written rays read back");
   }
