@@ -33,25 +33,40 @@ target_link_libraries(fuzz_make_seeds PRIVATE sketch::sketch)
 add_test(NAME fuzz_seeds COMMAND fuzz_make_seeds ${CMAKE_SOURCE_DIR}/tests/data/hid ${seed_dir})
 set_tests_properties(fuzz_seeds PROPERTIES LABELS fuzz FIXTURES_SETUP fuzz_seeds)
 
-foreach(target descriptor decoder recording)
-  add_executable(fuzz_${target} ${target}_fuzz.cpp ${tablet_sources} ${io_sources})
-  target_include_directories(fuzz_${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
-  target_compile_options(fuzz_${target} PRIVATE -g -O1 -fno-omit-frame-pointer
+# One libFuzzer target and its two ctest tests, labelled "fuzz":
+#   sketch_fuzz_target(NAME SECONDS s SEEDS dir... SOURCES src... [FIXTURE f])
+# fuzz_NAME_regressions replays tests/fuzz/regressions/NAME (inputs that once failed) first;
+# fuzz_NAME runs from a fixed seed for SKETCH_FUZZ_RUNS inputs or `s` seconds, whichever ends
+# first, over its scratch corpus, the SEEDS folders and the regressions.
+function(sketch_fuzz_target name)
+  cmake_parse_arguments(arg "" "SECONDS;FIXTURE" "SEEDS;SOURCES" ${ARGN})
+  set(target fuzz_${name})
+  add_executable(${target} ${arg_SOURCES} ${io_sources})
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
+  target_compile_features(${target} PRIVATE cxx_std_20)
+  target_compile_options(${target} PRIVATE -g -O1 -fno-omit-frame-pointer
     -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-  target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_${target})
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name})
   file(MAKE_DIRECTORY ${corpus})
-  # Inputs that once crashed a target stay in tests/fuzz/regressions/<target>/ and run first.
-  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${target})
-  add_test(NAME fuzz_${target}_regressions
-    COMMAND fuzz_${target} -runs=0 -rss_limit_mb=2048 ${regressions})
-  set_tests_properties(fuzz_${target}_regressions PROPERTIES LABELS fuzz TIMEOUT 60)
-  add_test(NAME fuzz_${target}
-    COMMAND fuzz_${target} -seed=1 -runs=${SKETCH_FUZZ_RUNS} -max_total_time=${SKETCH_FUZZ_SECONDS}
+  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  add_test(NAME ${target}_regressions
+    COMMAND ${target} -runs=0 -rss_limit_mb=2048 ${regressions})
+  set_tests_properties(${target}_regressions PROPERTIES LABELS fuzz TIMEOUT 60)
+  add_test(NAME ${target}
+    COMMAND ${target} -seed=1 -runs=${SKETCH_FUZZ_RUNS} -max_total_time=${arg_SECONDS}
       -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 ${corpus}
-      ${seed_dir}/${target} ${regressions})
-  set_tests_properties(fuzz_${target} PROPERTIES LABELS fuzz FIXTURES_REQUIRED fuzz_seeds
-    TIMEOUT 120)
+      ${arg_SEEDS} ${regressions})
+  set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120)
+  if(arg_FIXTURE)
+    set_tests_properties(${target} PROPERTIES FIXTURES_REQUIRED ${arg_FIXTURE})
+  endif()
+endfunction()
+
+# The tablet layer; its seeds are made from tests/data/hid by fuzz_make_seeds.
+foreach(name descriptor decoder recording)
+  sketch_fuzz_target(${name} SECONDS ${SKETCH_FUZZ_SECONDS} SEEDS ${seed_dir}/${name}
+    SOURCES ${name}_fuzz.cpp ${tablet_sources} FIXTURE fuzz_seeds)
 endforeach()
 
 # The mesh readers (PLY, OBJ, OFF, STL), each compiled directly from its sources (no TBB, nothing
@@ -59,7 +74,6 @@ endforeach()
 # both binary byte orders, the common and the general binary layouts); inputs that once failed
 # stay in tests/fuzz/regressions/<format>.
 foreach(format ply obj off stl)
-  set(target fuzz_${format})
   # OBJ and OFF are text read from a stream and share one target source; PLY and STL read a
   # buffer and share another.
   if(format STREQUAL "ply" OR format STREQUAL "stl")
@@ -67,27 +81,13 @@ foreach(format ply obj off stl)
   else()
     set(source text_mesh_fuzz.cpp)
   endif()
-  add_executable(${target} ${source} ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/${format}_file.cpp
-    ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/mesh.cpp
-    ${CMAKE_SOURCE_DIR}/libsketch/src/bvh/huge_page_allocator.cpp ${io_sources})
+  sketch_fuzz_target(${format} SECONDS ${SKETCH_FUZZ_SECONDS}
+    SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${format}
+    SOURCES ${source} ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/${format}_file.cpp
+      ${CMAKE_SOURCE_DIR}/libsketch/src/mesh/mesh.cpp
+      ${CMAKE_SOURCE_DIR}/libsketch/src/bvh/huge_page_allocator.cpp)
   string(TOUPPER ${format} upper)
-  target_compile_definitions(${target} PRIVATE SKETCH_FUZZ_${upper})
-  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include)
-  target_compile_features(${target} PRIVATE cxx_std_20)
-  target_compile_options(${target} PRIVATE -g -O1 -fno-omit-frame-pointer
-    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_${format})
-  file(MAKE_DIRECTORY ${corpus})
-  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${format})
-  add_test(NAME ${target}_regressions
-    COMMAND ${target} -runs=0 -rss_limit_mb=2048 ${regressions})
-  set_tests_properties(${target}_regressions PROPERTIES LABELS fuzz TIMEOUT 60)
-  add_test(NAME ${target}
-    COMMAND ${target} -seed=1 -runs=${SKETCH_FUZZ_RUNS} -max_total_time=${SKETCH_FUZZ_SECONDS}
-      -timeout=10 -rss_limit_mb=2048 -max_len=8192 -print_final_stats=1 ${corpus}
-      ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${format} ${regressions})
-  set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120)
+  target_compile_definitions(fuzz_${format} PRIVATE SKETCH_FUZZ_${upper})
 endforeach()
 
 # The text inputs: the .sketch.json document reader (with its writer, for the round trip and
@@ -107,24 +107,8 @@ set(fuzz_stroke_csv_sources stroke_csv_fuzz.cpp ${src}/strokes/stroke_csv.cpp
   ${src}/strokes/stroke.cpp)
 set(fuzz_ray_file_sources ray_file_fuzz.cpp ${CMAKE_SOURCE_DIR}/app/cli/ray_file.cpp)
 foreach(name document camera stroke_csv ray_file)
-  set(target fuzz_${name})
-  add_executable(${target} ${${target}_sources} ${io_sources})
-  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/libsketch/include ${src}
-    ${CMAKE_SOURCE_DIR}/app)
-  target_link_libraries(${target} PRIVATE nlohmann_json::nlohmann_json)
-  target_compile_features(${target} PRIVATE cxx_std_20)
-  target_compile_options(${target} PRIVATE -g -O1 -fno-omit-frame-pointer
-    -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-  set(corpus ${CMAKE_CURRENT_BINARY_DIR}/corpus_${name})
-  file(MAKE_DIRECTORY ${corpus})
-  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
-  add_test(NAME ${target}_regressions
-    COMMAND ${target} -runs=0 -rss_limit_mb=2048 ${regressions})
-  set_tests_properties(${target}_regressions PROPERTIES LABELS fuzz TIMEOUT 60)
-  add_test(NAME ${target}
-    COMMAND ${target} -seed=1 -runs=${SKETCH_FUZZ_RUNS}
-      -max_total_time=${SKETCH_FUZZ_TEXT_SECONDS} -timeout=10 -rss_limit_mb=2048 -max_len=8192
-      -print_final_stats=1 ${corpus} ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name} ${regressions})
-  set_tests_properties(${target} PROPERTIES LABELS fuzz TIMEOUT 120)
+  sketch_fuzz_target(${name} SECONDS ${SKETCH_FUZZ_TEXT_SECONDS}
+    SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name} SOURCES ${fuzz_${name}_sources})
+  target_include_directories(fuzz_${name} PRIVATE ${src} ${CMAKE_SOURCE_DIR}/app)
+  target_link_libraries(fuzz_${name} PRIVATE nlohmann_json::nlohmann_json)
 endforeach()
