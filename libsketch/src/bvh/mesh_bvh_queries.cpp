@@ -143,10 +143,6 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
   std::unique_ptr<std::size_t[]> lone;
   std::unique_ptr<Ray[]> lone_rays;
   std::size_t lone_count = 0;
-  if (stream_lone) {
-    lone.reset(new std::size_t[rays.size()]);
-    lone_rays.reset(new Ray[rays.size()]);
-  }
   detail::traverse_wide_packets(
       wide_, rays,
       [&](int lane, std::size_t first, int count) {
@@ -167,6 +163,10 @@ void MeshBvh::closest_hits_coherent(std::span<const Ray> rays,
         if (!stream_lone) {
           out[i] = closest_hit(rays[i]);
           return;
+        }
+        if (!lone) {  // the first lone ray: most strokes have none, and pay nothing
+          lone.reset(new std::size_t[rays.size()]);
+          lone_rays.reset(new Ray[rays.size()]);
         }
         lone[lone_count] = i;
         lone_rays[lone_count] = rays[i];
