@@ -27,11 +27,14 @@ add_executable(sketch3d-cli
   cli/export_command.cpp
   cli/fit_command.cpp
   cli/info_command.cpp
+  cli/measure_command.cpp
   cli/hid_command.cpp
+  cli/import_command.cpp
   cli/mesh_setup.cpp
   cli/project_command.cpp
   cli/ray_file.cpp
   cli/raycast_command.cpp
+  cli/region_command.cpp
 )
 target_link_libraries(sketch3d-cli PRIVATE sketch_vtk sketch_hidapi)
 install(TARGETS sketch3d-cli RUNTIME DESTINATION bin)

@@ -40,6 +40,7 @@ target_sources(sketch PRIVATE
 target_sources(sketch PRIVATE
   src/mesh/content_hash.cpp
   src/mesh/mesh.cpp
+  src/mesh/mesh_adjacency.cpp
   src/mesh/obj_file.cpp
   src/mesh/off_file.cpp
   src/mesh/ply_file.cpp
@@ -63,18 +64,36 @@ target_sources(sketch PRIVATE
   src/strokes/stroke_csv.cpp
   src/strokes/stroke_plane.cpp
 )
+# annotations: what is drawn and marked on the surfaces: bound surface polylines, regions cut
+# out of meshes, landmarks, lines and angles, and their measurements.
+target_sources(sketch PRIVATE
+  src/annotations/annotation.cpp
+  src/annotations/measurements.cpp
+  src/annotations/region.cpp
+  src/annotations/region_split.cpp
+  src/annotations/region_export.cpp
+  src/annotations/surface_path.cpp
+)
 # document: the .sketch.json document, its atomic saves, and the exports.
 target_sources(sketch PRIVATE
+  src/document/annotation_json.cpp
   src/document/atomic_file.cpp
   src/document/csv_export.cpp
+  src/document/document_contents.cpp
   src/document/document_file.cpp
   src/document/document_json.cpp
   src/document/export_document.cpp
+  src/document/import_stage.cpp
+  src/document/interop_support.cpp
   src/document/json_reading.cpp
   src/document/markups_export.cpp
+  src/document/markups_import.cpp
   src/document/obj_export.cpp
+  src/document/pickpoints_file.cpp
   src/document/preserved_json.cpp
+  src/document/stroke_json.cpp
   src/document/vtp_export.cpp
+  src/document/web_annotation_export.cpp
 )
 add_library(sketch::sketch ALIAS sketch)
 target_include_directories(sketch PUBLIC

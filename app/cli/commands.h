@@ -15,6 +15,10 @@ int run_hid(const std::vector<std::string>& args);  // hid list|replay|record (d
 int run_project(const std::vector<std::string>& args);
 int run_fit(const std::vector<std::string>& args);
 int run_export(const std::vector<std::string>& args);
+// Annotations (docs/annotations.md).
+int run_measure(const std::vector<std::string>& args);
+int run_region(const std::vector<std::string>& args);
+int run_import(const std::vector<std::string>& args);  // Slicer markups, MeshLab PickPoints
 // Defined in app/bench, present when built with SKETCH_BUILD_BENCH (SKETCH_HAVE_BENCH).
 int run_bench(const std::vector<std::string>& args);
 int run_bench_mesh(const std::vector<std::string>& args);

@@ -26,11 +26,7 @@ int run_fit(const std::vector<std::string>& argv) {
 
   if (args.flag("reproject")) {
     // The raw samples again, through each stroke's camera, onto the document's surfaces.
-    std::vector<std::shared_ptr<const TriangleMesh>> meshes;
-    for (const DocumentMesh& m : doc.meshes)
-      meshes.push_back(
-          std::make_shared<const TriangleMesh>(load_mesh_reporting(m.path.string()).mesh));
-    const Scene scene = make_scene(doc, meshes);
+    const Scene scene = load_document_scene(doc, {});
     for (DrawnStroke& s : doc.strokes)
       reproject(s, scene);
   } else {

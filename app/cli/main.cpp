@@ -31,13 +31,22 @@ constexpr const char* kUsage =
     "      capture a device's reports in hid-recorder format (docs/tablet.md)\n"
     "  project --mesh M... [--plane \"px py pz nx ny nz\"]... --camera C --stroke S --out O\n"
     "          [--placement meshes|plane|meshes-then-plane|first-hit-depth]\n"
-    "          [--on-miss split|plane] [--tolerance-px T] [--label L] [--bench N]\n"
+    "          [--on-miss split|plane] [--tolerance-px T] [--close-px N] [--label L]\n"
+    "          [--bench N]\n"
     "      project a stroke (CSV x,y,pressure,time) into the scene; O is .csv (one row per\n"
     "      sample: index,hit,x,y,z,surface,triangle,b1,b2), .sketch.json or .vtp\n"
     "  fit DOC [--tolerance-px T] [--reproject] --out DOC2\n"
     "      refit every stroke from its retained points (or its raw samples, --reproject)\n"
     "  export DOC [--format vtp|obj|csv|mrk.json] [--coordinates LPS|RAS] --out F\n"
     "      the document's curves as VTK PolyData, OBJ, CSV or 3D Slicer markups\n"
+    "  measure DOC [--mesh M]... [--no-meshes] [--csv OUT]\n"
+    "      one row per annotation: id,kind,label,category,length,surface_length,chord,area,\n"
+    "      perimeter,angle,points (areas of closed curves need the meshes)\n"
+    "  region DOC [--mesh M]... [--id N] [--inside-only] --out F.vtp|F.ply|F.obj\n"
+    "      the mesh cut along a closed curve, with face arrays region and source_triangle\n"
+    "  import DOC [--mesh M]... --from F.mrk.json|F.pp [--max-distance D] --out DOC2\n"
+    "      3D Slicer markups or MeshLab picked points snapped onto the meshes; residuals on "
+    "stderr\n"
 #ifdef SKETCH_HAVE_BENCH
     "  bench --mesh M [--rays R | --kind stroke|mixed|random --count N] [--engines a,b,...]\n"
     "        [--threads T] [--build-threads B] [--reps K] [--edge-rays E] [--json]\n"
@@ -66,6 +75,9 @@ int main(int argc, char** argv) {
     if (command == "project") return sketch::cli::run_project(args);
     if (command == "fit") return sketch::cli::run_fit(args);
     if (command == "export") return sketch::cli::run_export(args);
+    if (command == "measure") return sketch::cli::run_measure(args);
+    if (command == "region") return sketch::cli::run_region(args);
+    if (command == "import") return sketch::cli::run_import(args);
 #ifdef SKETCH_HAVE_BENCH
     if (command == "bench") return sketch::cli::run_bench(args);
     if (command == "bench-mesh") return sketch::cli::run_bench_mesh(args);

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <iostream>
+#include <memory>
 
 #include "cli/arguments.h"
 
@@ -28,6 +29,19 @@ TimedBvh build_timed(const TriangleMesh& mesh, BvhBuilder builder) {
   auto bvh = std::make_unique<MeshBvh>(mesh, options);
   const auto stop = std::chrono::steady_clock::now();
   return {std::move(bvh), std::chrono::duration<double, std::milli>(stop - start).count()};
+}
+
+Scene load_document_scene(Document& doc, const std::vector<std::string>& mesh_paths) {
+  if (!mesh_paths.empty() && mesh_paths.size() != doc.meshes.size())
+    throw UsageError("the document has " + std::to_string(doc.meshes.size()) +
+                     " meshes: give one --mesh for each, in order, or none to use their paths");
+  std::vector<std::shared_ptr<const TriangleMesh>> meshes;
+  for (std::size_t i = 0; i < doc.meshes.size(); ++i) {
+    if (!mesh_paths.empty()) doc.meshes[i].path = mesh_paths[i];
+    meshes.push_back(std::make_shared<const TriangleMesh>(
+        load_mesh_reporting(doc.meshes[i].path.string()).mesh));
+  }
+  return make_scene(doc, meshes);
 }
 
 }  // namespace sketch::cli

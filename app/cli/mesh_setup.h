@@ -5,8 +5,11 @@
 #include <memory>
 #include <string>
 
+#include <vector>
+
 #include "common/mesh_loader.h"
 #include "sketch/bvh/mesh_bvh.h"
+#include "sketch/document/document.h"
 
 namespace sketch::cli {
 
@@ -21,5 +24,10 @@ struct TimedBvh {
   double build_ms;
 };
 TimedBvh build_timed(const TriangleMesh& mesh, BvhBuilder builder);
+
+/// The scene of a document: its meshes loaded from their paths, or from `mesh_paths` when given
+/// (one per document mesh, in order; they replace the recorded paths in `doc`), then its
+/// planes. Throws UsageError when the count of `mesh_paths` does not match.
+Scene load_document_scene(Document& doc, const std::vector<std::string>& mesh_paths);
 
 }  // namespace sketch::cli

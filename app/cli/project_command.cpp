@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // sketch3d-cli project --mesh M... [--plane "px py pz nx ny nz"]... --camera C --stroke S
 //                      --out O [--placement P] [--on-miss split|plane] [--tolerance-px T]
-//                      [--label L] [--bench N]
+//                      [--close-px N] [--label L] [--bench N]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -101,7 +101,7 @@ bool ends_with(const std::string& s, const std::string& e) {
 int run_project(const std::vector<std::string>& argv) {
   const Arguments args(argv,
                        {"mesh", "plane", "camera", "stroke", "out", "placement", "on-miss",
-                        "tolerance-px", "label", "bench"},
+                        "tolerance-px", "close-px", "label", "bench"},
                        {});
   const std::string out_path = args.required("out");
   if (!ends_with(out_path, ".csv") && !ends_with(out_path, ".sketch.json") &&
@@ -117,6 +117,10 @@ int run_project(const std::vector<std::string>& argv) {
   }
   if (auto t = args.value("tolerance-px"))
     stroke.settings.tolerance_px = parse_positive("tolerance-px", *t);
+  if (auto c = args.value("close-px")) {
+    stroke.settings.close_px = parse_number(*c, "--close-px");
+    if (stroke.settings.close_px < 0) throw UsageError("--close-px must not be negative");
+  }
   const auto bench = args.value("bench");
   const int runs = bench ? parse_runs(*bench) : 0;
   stroke.samples = read_stroke(args.required("stroke"));
@@ -142,7 +146,7 @@ int run_project(const std::vector<std::string>& argv) {
   stroke.settings = on_active_plane(stroke.settings, scene, 0);
 
   DrawnStroke drawn = draw_stroke(scene, stroke);
-  drawn.label = args.value("label").value_or("");
+  drawn.info.label = args.value("label").value_or("");
   if (runs > 0) {
     // Projection + fitting of the whole stroke, repeated: the median on stderr.
     std::vector<double> ms;
@@ -165,9 +169,10 @@ int run_project(const std::vector<std::string>& argv) {
   }
   std::fprintf(stderr,
                "project: %zu samples, %zu hits, %zu pieces, %zu curve segments, "
-               "length %.6g\n",
+               "length %.6g%s\n",
                drawn.stroke.samples.size(), drawn.projection.hit_count(),
-               drawn.projection.pieces.size(), drawn.curve.segments.size(), drawn.length());
+               drawn.projection.pieces.size(), drawn.curve.segments.size(), drawn.length(),
+               drawn.closed ? ", closed" : "");
 
   if (ends_with(out_path, ".csv")) {
     write_hits_csv(out_path, drawn.projection);

@@ -7,19 +7,23 @@ namespace sketch::gui {
 
 AddStrokeCommand::AddStrokeCommand(Session& session, DrawnStroke stroke)
     : session_(session), stroke_(std::move(stroke)), index_(session.document().strokes.size()) {
+  // A new stroke takes the next id; undo gives it back, redo takes it again.
+  stroke_.info.id = session.document().next_id;
   setText(QObject::tr("Add stroke %1").arg(index_ + 1));
 }
 
 void AddStrokeCommand::redo() {
   session_.insert_stroke(index_, stroke_);
+  session_.set_next_id(stroke_.info.id + 1);
 }
 void AddStrokeCommand::undo() {
   session_.remove_stroke(index_);
+  session_.set_next_id(stroke_.info.id);
 }
 
 DeleteStrokeCommand::DeleteStrokeCommand(Session& session, std::size_t index)
     : session_(session), index_(index), stroke_(session.document().strokes[index]) {
-  const QString label = QString::fromStdString(stroke_.label);
+  const QString label = QString::fromStdString(stroke_.info.label);
   setText(label.isEmpty() ? QObject::tr("Delete stroke %1").arg(index + 1)
                           : QObject::tr("Delete stroke \"%1\"").arg(label));
 }

@@ -55,6 +55,9 @@ class Session : public QObject {
   void insert_stroke(std::size_t index, DrawnStroke stroke);
   DrawnStroke remove_stroke(std::size_t index);
   void replace_stroke(std::size_t index, DrawnStroke stroke);
+  /// The id the next new annotation gets (commands set it back on undo, so that undoing an
+  /// addition gives back the document as it was).
+  void set_next_id(int next_id) { document_.next_id = next_id; }
   void set_planes(std::vector<DocumentPlane> planes);
   void add_scan(LoadedScan scan, DocumentMesh mesh);
   void remove_last_scan();

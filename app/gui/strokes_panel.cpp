@@ -80,7 +80,7 @@ void StrokesPanel::refresh() {
   for (int i = 0; i < static_cast<int>(strokes.size()); ++i) {
     const DrawnStroke& s = strokes[i];
     const QString name =
-        s.label.empty() ? tr("Stroke %1").arg(i + 1) : QString::fromStdString(s.label);
+        s.info.label.empty() ? tr("Stroke %1").arg(i + 1) : QString::fromStdString(s.info.label);
     list_->item(i)->setText(tr("%1 — length %2").arg(name).arg(s.length(), 0, 'g', 4));
     list_->item(i)->setForeground(to_qcolor(s.color));
   }
@@ -91,7 +91,7 @@ void StrokesPanel::refresh() {
     w->setEnabled(sel.has_value());
   if (sel) {
     const DrawnStroke& s = strokes[*sel];
-    label_->setText(QString::fromStdString(s.label));
+    label_->setText(QString::fromStdString(s.info.label));
     width_->setValue(s.width);
     color_->setStyleSheet(QString("background-color: %1").arg(to_qcolor(s.color).name()));
   }
@@ -102,8 +102,8 @@ void StrokesPanel::edit_label() {
   const auto sel = selected();
   if (!sel || refreshing_) return;
   DrawnStroke s = session_.document().strokes[*sel];
-  if (s.label == label_->text().toStdString()) return;
-  s.label = label_->text().toStdString();
+  if (s.info.label == label_->text().toStdString()) return;
+  s.info.label = label_->text().toStdString();
   session_.undo_stack()->push(new EditStrokeCommand(session_, *sel, std::move(s), tr("Label")));
 }
 

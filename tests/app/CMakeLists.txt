@@ -46,3 +46,7 @@ sketch_app_test(sketch_view_input_tests app_view_input SOURCES view_input_test.c
 # its own HOME and XDG folders; no SKETCH3D_NO_DIALOGS, so a dialog would show as a timeout.
 sketch_app_test(sketch_recovery_tests app_recovery SOURCES recovery_test.cpp
   LIBRARY sketch::sketch DIALOGS DEFINITIONS ${hid_data})
+
+# Annotating: closing a drawn loop into a region, undo and redo of it.
+sketch_app_test(sketch_annotation_app_tests app_annotation SOURCES annotation_app_test.cpp
+  LIBRARY sketch_gui)

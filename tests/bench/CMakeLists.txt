@@ -11,3 +11,9 @@ target_link_libraries(sketch_micro_bench PRIVATE sketch::sketch sketch_ray_sets 
 target_include_directories(sketch_micro_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)
 target_compile_definitions(sketch_micro_bench PRIVATE
   SKETCH_CGAL_MESH_DIR="${SKETCH_CGAL_MESH_DIR}")
+
+# Annotating a 1M-triangle scan: closing a loop, its region, measuring 1,000 annotations:
+#   build/tests/bench/sketch_annotation_bench
+add_executable(sketch_annotation_bench annotation_bench.cpp)
+target_link_libraries(sketch_annotation_bench PRIVATE sketch::sketch benchmark::benchmark)
+target_include_directories(sketch_annotation_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)

@@ -13,6 +13,8 @@
 #include <filesystem>
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "camera_check.h"
 #include "sketch/document/document.h"
@@ -87,7 +89,27 @@ void check_stroke(const DrawnStroke& d, int meshes, int surfaces) {
   FUZZ_CHECK(finite(c.tolerance) && finite(c.spacing) && finite(c.pixel));
 }
 
+/// Ids positive and unique across kinds, all below next_id.
+void check_ids(const Document& doc) {
+  std::set<int> ids;
+  auto add = [&](const AnnotationInfo& info) {
+    FUZZ_CHECK(info.id >= 1 && info.id < doc.next_id);
+    FUZZ_CHECK(ids.insert(info.id).second);
+    FUZZ_CHECK(info.category.empty() || doc.category(info.category) != nullptr);
+  };
+  for (const DrawnStroke& s : doc.strokes)
+    add(s.info);
+  for (const SurfaceCurve& c : doc.curves)
+    add(c.info);
+  for (const Markup& m : doc.markups) {
+    add(m.info);
+    if (m.kind == MarkupKind::line) FUZZ_CHECK(m.points.size() == 2);
+    if (m.kind == MarkupKind::angle) FUZZ_CHECK(m.points.size() == 3);
+  }
+}
+
 void check_document(const Document& doc) {
+  check_ids(doc);
   FUZZ_CHECK(doc.meshes.size() <= kMaxDocumentItems);
   FUZZ_CHECK(doc.planes.size() <= kMaxDocumentItems);
   FUZZ_CHECK(doc.strokes.size() <= kMaxDocumentItems);
@@ -126,7 +148,7 @@ void check_same(const Document& a, const Document& b) {
   FUZZ_CHECK(a.strokes.size() == b.strokes.size());
   for (std::size_t i = 0; i < a.strokes.size(); ++i) {
     const DrawnStroke &s = a.strokes[i], &t = b.strokes[i];
-    FUZZ_CHECK(s.label == t.label && s.color == t.color && s.width == t.width);
+    FUZZ_CHECK(s.info.label == t.info.label && s.color == t.color && s.width == t.width);
     FUZZ_CHECK(same_camera(s.stroke.camera, t.stroke.camera));
     FUZZ_CHECK(s.stroke.settings == t.stroke.settings);
     FUZZ_CHECK(s.stroke.samples == t.stroke.samples);
@@ -135,7 +157,19 @@ void check_same(const Document& a, const Document& b) {
       FUZZ_CHECK(same_hit(s.projection.points[k], t.projection.points[k]));
     FUZZ_CHECK(s.projection.pieces == t.projection.pieces);
     FUZZ_CHECK(s.curve == t.curve);
+    FUZZ_CHECK(s.info == t.info && s.closed == t.closed && s.region == t.region);
+    FUZZ_CHECK(s.paths == t.paths);
   }
+  // Version 2: the other kinds, the categories, the unit and the id sequence.
+  FUZZ_CHECK(a.curves.size() == b.curves.size() && a.markups.size() == b.markups.size());
+  for (std::size_t i = 0; i < a.curves.size(); ++i)
+    FUZZ_CHECK(a.curves[i].info == b.curves[i].info && a.curves[i].path == b.curves[i].path &&
+               a.curves[i].region == b.curves[i].region &&
+               a.curves[i].origin == b.curves[i].origin);
+  for (std::size_t i = 0; i < a.markups.size(); ++i)
+    FUZZ_CHECK(a.markups[i].info == b.markups[i].info && a.markups[i].kind == b.markups[i].kind &&
+               a.markups[i].points == b.markups[i].points);
+  FUZZ_CHECK(a.categories == b.categories && a.unit == b.unit && a.next_id == b.next_id);
 }
 
 /// Every key of `in` is in `out`, in objects nested inside as well (where both sides are
@@ -151,15 +185,20 @@ void check_kept(const Json& in, const Json& out, const std::set<std::string>& kn
   }
 }
 
+const std::set<std::string> kStrokeKeys = {"label",       "color",    "width",   "length",
+                                           "camera",      "settings", "samples", "points",
+                                           "attachments", "normals",  "pieces",  "curve"};
+
 void check_preserved(const std::string& input, const std::string& saved) {
   const Json in = Json::parse(input), out = Json::parse(saved);
-  check_kept(in, out, {"format", "version", "meshes", "planes", "strokes"});
-  const std::pair<const char*, std::set<std::string>> lists[] = {
+  const bool version2 = out.at("version") == 2;
+  check_kept(in, out,
+             {"format", "version", "meshes", "planes", "strokes", "annotations", "categories",
+              "unit", "next_id"});
+  std::vector<std::pair<const char*, std::set<std::string>>> lists = {
       {"meshes", {"path", "transform", "hash"}},
-      {"planes", {"point", "normal", "u_axis", "half_width", "half_height"}},
-      {"strokes",
-       {"label", "color", "width", "length", "camera", "settings", "samples", "points",
-        "attachments", "normals", "pieces", "curve"}}};
+      {"planes", {"point", "normal", "u_axis", "half_width", "half_height"}}};
+  if (!version2) lists.emplace_back("strokes", kStrokeKeys);
   for (const auto& [key, known] : lists) {
     const auto list = in.find(key);
     if (list == in.end()) continue;
@@ -167,6 +206,20 @@ void check_preserved(const std::string& input, const std::string& saved) {
     FUZZ_CHECK(written.size() == list->size());
     for (std::size_t i = 0; i < list->size(); ++i)
       check_kept((*list)[i], written[i], known);
+  }
+  if (!version2 || !in.contains("annotations")) return;
+  // Annotations are written in id order: match them by id.
+  std::set<std::string> known = kStrokeKeys;
+  known.insert({"id", "kind", "category", "description", "tags", "closed", "region", "paths",
+                "surface_length", "origin", "path", "points"});
+  const Json& written = out.at("annotations");
+  FUZZ_CHECK(written.size() == in.at("annotations").size());
+  for (const Json& a : in.at("annotations")) {
+    const Json* match = nullptr;
+    for (const Json& w : written)
+      if (w.at("id") == a.at("id")) match = &w;
+    FUZZ_CHECK(match != nullptr);
+    check_kept(a, *match, known);
   }
 }
 

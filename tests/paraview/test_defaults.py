@@ -14,7 +14,7 @@ LoadPlugin(c.PLUGIN, ns=globals())
 out = c.out_dir()
 checks = c.Checks("defaults")
 with open(os.path.join(out, "doc.sketch.json")) as f:
-    settings = json.load(f)["strokes"][0]["settings"]
+    settings = json.load(f)["annotations"][0]["settings"]
 print("libsketch (through sketch3d-cli):", settings)
 
 mesh = PLYReader(FileNames=[c.MESH])

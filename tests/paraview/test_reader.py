@@ -31,8 +31,8 @@ cell_labels = curves.GetCellData().GetAbstractArray("label")
 checks.check(cell_labels is not None and cell_labels.GetNumberOfValues() == curves.GetNumberOfLines(),
              "one label per polyline")
 length = curves.GetFieldData().GetArray("length").GetTuple1(0)
-checks.check(abs(length - doc["strokes"][0]["length"]) <= 1e-9 * max(1.0, length),
-             "length %r matches the document's %r" % (length, doc["strokes"][0]["length"]))
+checks.check(abs(length - doc["annotations"][0]["length"]) <= 1e-9 * max(1.0, length),
+             "length %r matches the document's %r" % (length, doc["annotations"][0]["length"]))
 strokes = set(c.point_array(curves, "stroke"))
 checks.check(strokes == {0}, "stroke index array")
 for name in ("width", "pressure", "arc_length", "surface", "triangle_id", "piece"):

@@ -5,9 +5,8 @@
 #include "export_support.h"
 
 namespace sketch {
-namespace {
 
-std::string quoted(const std::string& s) {
+std::string csv_quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
     if (c == '"') out += '"';
@@ -16,13 +15,11 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-}  // namespace
-
 void write_csv(const Document& document, std::ostream& out, const ExportOptions& options) {
   const std::vector<StrokePoints> all = evaluate_document(document, options);
   out << "stroke,piece,index,x,y,z,width,pressure,arc_length,surface,triangle,label\n";
   for (std::size_t s = 0; s < all.size(); ++s) {
-    const std::string label = quoted(document.strokes[s].label);
+    const std::string label = csv_quoted(document.strokes[s].info.label);
     for (std::size_t k = 0; k < all[s].size(); ++k)
       for (std::size_t i = 0; i < all[s][k].size(); ++i) {
         const CurvePoint& p = all[s][k][i];

@@ -1,16 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The .sketch.json text of a document (see docs/strokes.md and docs/sketch.schema.json).
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <utility>
 
-#include "camera/camera_json_value.h"
-#include "json_reading.h"
+#include "document_parts.h"
 #include "preserved_json.h"
 #include "sketch/document/document.h"
 
 namespace sketch {
 
 using namespace json_reading;
+using namespace document_parts;
 
 namespace {
 
@@ -34,73 +37,6 @@ Json transform_value(const AffineTransform& t) {
   return j;
 }
 
-Json settings_value(const StrokeSettings& s) {
-  Json j = Json::object();
-  j["placement"] = placement_name(s.placement);
-  j["on_miss"] = on_miss_name(s.on_miss);
-  j["surfaces"] = s.surfaces;
-  j["tolerance_px"] = s.tolerance_px;
-  j["depth_jump_px"] = s.depth_jump_px;
-  j["spacing_px"] = s.spacing_px;
-  j["smoothing_passes"] = s.smoothing_passes;
-  j["corner_angle_deg"] = s.corner_angle_deg;
-  j["width_px"] = s.width_px;
-  j["display_offset_px"] = s.display_offset_px;
-  return j;
-}
-
-Json curve_value(const Curve3D& c) {
-  Json segments = Json::array(), pressure = Json::array();
-  for (const FittedSegment& s : c.segments) {
-    segments.push_back(Json::array({to_json(s.curve.p[0]), to_json(s.curve.p[1]),
-                                    to_json(s.curve.p[2]), to_json(s.curve.p[3])}));
-    pressure.push_back(s.pressure);
-  }
-  Json j = Json::object();
-  j["type"] = "bezier";
-  j["segments"] = std::move(segments);
-  j["pressure"] = std::move(pressure);
-  j["pieces"] = c.piece_segments;
-  j["tolerance"] = c.tolerance;
-  j["spacing"] = c.spacing;
-  j["pixel"] = c.pixel;
-  return j;
-}
-
-Json stroke_value(const DrawnStroke& d) {
-  Json samples = Json::array(), points = Json::array(), attachments = Json::array(),
-       normals = Json::array(), pieces = Json::array();
-  for (const PenSample& s : d.stroke.samples)
-    samples.push_back(Json::array({s.x, s.y, s.pressure, s.tilt_x, s.tilt_y, s.time}));
-  for (const auto& p : d.projection.points) {
-    if (!p) {
-      points.push_back(nullptr);
-      attachments.push_back(nullptr);
-      normals.push_back(nullptr);
-      continue;
-    }
-    points.push_back(to_json(p->point));
-    attachments.push_back(Json::array({p->surface, p->triangle, p->b1, p->b2}));
-    normals.push_back(to_json(p->normal));
-  }
-  for (const StrokePiece& p : d.projection.pieces)
-    pieces.push_back(Json::array({p.first, p.last}));
-  Json j = Json::object();
-  j["label"] = d.label;
-  j["color"] = Json::array({d.color.r, d.color.g, d.color.b});
-  j["width"] = d.width;
-  j["length"] = d.length();
-  j["camera"] = camera_to_value(d.stroke.camera);
-  j["settings"] = settings_value(d.stroke.settings);
-  j["samples"] = std::move(samples);
-  j["points"] = std::move(points);
-  j["attachments"] = std::move(attachments);
-  j["normals"] = std::move(normals);
-  j["pieces"] = std::move(pieces);
-  j["curve"] = curve_value(d.curve);
-  return j;
-}
-
 // ---- reading ---------------------------------------------------------------------------------
 
 AffineTransform transform_from(const Json& j, const std::string& place) {
@@ -118,197 +54,6 @@ AffineTransform transform_from(const Json& j, const std::string& place) {
     fail(place, e.what());
   }
   return t;
-}
-
-StrokeSettings settings_from(const Json& j, const std::string& place) {
-  object(j, place);
-  StrokeSettings s;
-  auto num = [&](const char* key, double& out) {
-    if (const Json* v = optional_member(j, key)) out = number(*v, dot(place, key));
-  };
-  try {
-    if (const Json* v = optional_member(j, "placement"))
-      s.placement = parse_placement(string(*v, dot(place, "placement")));
-    if (const Json* v = optional_member(j, "on_miss"))
-      s.on_miss = parse_on_miss(string(*v, dot(place, "on_miss")));
-  } catch (const std::invalid_argument& e) {
-    fail(place, e.what());
-  }
-  if (const Json* v = optional_member(j, "surfaces")) {
-    const std::string p = dot(place, "surfaces");
-    array(*v, p, kMaxDocumentItems);
-    for (std::size_t i = 0; i < v->size(); ++i)
-      s.surfaces.push_back(static_cast<int>(integer((*v)[i], at(p, i), 0, 1 << 30)));
-  }
-  num("tolerance_px", s.tolerance_px);
-  num("depth_jump_px", s.depth_jump_px);
-  num("spacing_px", s.spacing_px);
-  num("corner_angle_deg", s.corner_angle_deg);
-  num("width_px", s.width_px);
-  num("display_offset_px", s.display_offset_px);
-  if (const Json* v = optional_member(j, "smoothing_passes"))
-    s.smoothing_passes = static_cast<int>(integer(*v, dot(place, "smoothing_passes"), 0, 1000));
-  if (!(s.tolerance_px > 0)) fail(dot(place, "tolerance_px"), "must be positive");
-  if (!(s.spacing_px > 0)) fail(dot(place, "spacing_px"), "must be positive");
-  if (!(s.depth_jump_px > 0)) fail(dot(place, "depth_jump_px"), "must be positive");
-  if (s.width_px < 0) fail(dot(place, "width_px"), "must not be negative");
-  return s;
-}
-
-Curve3D curve_from(const Json& j, const std::string& place) {
-  object(j, place);
-  const Json& type = member(j, "type", place);
-  if (string(type, dot(place, "type")) != "bezier")
-    fail(dot(place, "type"), "only \"bezier\" curves are known");
-  Curve3D c;
-  const std::string sp = dot(place, "segments");
-  const Json& segments = array(member(j, "segments", place), sp, kMaxDocumentItems);
-  c.segments.resize(segments.size());
-  for (std::size_t i = 0; i < segments.size(); ++i) {
-    const Json& seg = array(segments[i], at(sp, i), 4, 4);
-    for (std::size_t k = 0; k < 4; ++k)
-      c.segments[i].curve.p[k] = vec3(seg[k], at(at(sp, i), k));
-  }
-  if (const Json* pr = optional_member(j, "pressure")) {
-    const std::string pp = dot(place, "pressure");
-    array(*pr, pp, segments.size(), segments.size() ? segments.size() : 0);
-    if (pr->size() != segments.size()) fail(pp, "needs one entry per segment");
-    for (std::size_t i = 0; i < pr->size(); ++i) {
-      const Json& w = array((*pr)[i], at(pp, i), 4, 4);
-      for (std::size_t k = 0; k < 4; ++k)
-        c.segments[i].pressure[k] = number(w[k], at(at(pp, i), k));
-    }
-  }
-  if (const Json* pieces = optional_member(j, "pieces")) {
-    const std::string pp = dot(place, "pieces");
-    array(*pieces, pp, kMaxDocumentItems);
-    std::size_t total = 0;
-    for (std::size_t i = 0; i < pieces->size(); ++i) {
-      const auto n = static_cast<std::size_t>(
-          integer((*pieces)[i], at(pp, i), 1, static_cast<long long>(kMaxDocumentItems)));
-      c.piece_segments.push_back(n);
-      total += n;
-    }
-    if (total != c.segments.size())
-      fail(pp, "the pieces count " + std::to_string(total) + " segments, the curve has " +
-                   std::to_string(c.segments.size()));
-  } else if (!c.segments.empty()) {
-    c.piece_segments.push_back(c.segments.size());
-  }
-  auto num = [&](const char* key, double& out) {
-    if (const Json* v = optional_member(j, key)) out = number(*v, dot(place, key));
-  };
-  num("tolerance", c.tolerance);
-  num("spacing", c.spacing);
-  num("pixel", c.pixel);
-  return c;
-}
-
-DrawnStroke stroke_from(const Json& j, const std::string& place, int meshes, int surfaces) {
-  object(j, place);
-  DrawnStroke d;
-  d.preserved = preserve(j);
-  if (const Json* v = optional_member(j, "label")) d.label = string(*v, dot(place, "label"));
-  if (const Json* v = optional_member(j, "color")) {
-    const std::string cp = dot(place, "color");
-    array(*v, cp, 3, 3);
-    double rgb[3];
-    for (std::size_t i = 0; i < 3; ++i) {
-      rgb[i] = number((*v)[i], at(cp, i));
-      if (rgb[i] < 0 || rgb[i] > 1) fail(at(cp, i), "colour components are 0..1");
-    }
-    d.color = {rgb[0], rgb[1], rgb[2]};
-  }
-  if (const Json* v = optional_member(j, "width")) {
-    d.width = number(*v, dot(place, "width"));
-    if (d.width < 0) fail(dot(place, "width"), "must not be negative");
-  }
-  d.stroke.camera = camera_from_value(member(j, "camera", place), dot(place, "camera"));
-  if (const Json* v = optional_member(j, "settings"))
-    d.stroke.settings = settings_from(*v, dot(place, "settings"));
-  for (int s : d.stroke.settings.surfaces)
-    if (s >= surfaces)
-      fail(dot(place, "settings.surfaces"), "names surface " + std::to_string(s) +
-                                                " but the document has " +
-                                                std::to_string(surfaces));
-
-  const std::string sp = dot(place, "samples");
-  const Json& samples = member(j, "samples", place);
-  if (samples.is_array() && samples.size() > kMaxStrokeSamples)
-    fail(sp, stroke_sample_limit_message());
-  array(samples, sp, kMaxStrokeSamples);
-  const std::size_t n = samples.size();
-  d.stroke.samples.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::string p = at(sp, i);
-    const Json& s = array(samples[i], p, 6, 6);
-    PenSample& out = d.stroke.samples[i];
-    out.x = number(s[0], at(p, 0));
-    out.y = number(s[1], at(p, 1));
-    out.pressure = number(s[2], at(p, 2));
-    out.tilt_x = number(s[3], at(p, 3));
-    out.tilt_y = number(s[4], at(p, 4));
-    out.time = number(s[5], at(p, 5));
-  }
-
-  // Points, attachments and normals: one entry per sample each, null together.
-  const std::string pp = dot(place, "points"), ap = dot(place, "attachments"),
-                    np = dot(place, "normals");
-  const Json& points = array(member(j, "points", place), pp, kMaxStrokeSamples);
-  const Json& attachments = array(member(j, "attachments", place), ap, kMaxStrokeSamples);
-  const Json* normals = optional_member(j, "normals");
-  if (normals) array(*normals, np, kMaxStrokeSamples);
-  for (const auto& [arr, p] : {std::pair{&points, pp}, std::pair{&attachments, ap}})
-    if (arr->size() != n)
-      fail(p,
-           "has " + std::to_string(arr->size()) + " entries for " + std::to_string(n) + " samples");
-  if (normals && normals->size() != n)
-    fail(np, "has " + std::to_string(normals->size()) + " entries for " + std::to_string(n) +
-                 " samples");
-  d.projection.points.resize(n);
-  const CameraRays rays(d.stroke.camera);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (points[i].is_null() != attachments[i].is_null() ||
-        (normals && (*normals)[i].is_null() != points[i].is_null()))
-      fail(at(pp, i), "points, attachments and normals must be null for the same samples");
-    if (points[i].is_null()) continue;
-    SurfaceHit h;
-    h.point = vec3(points[i], at(pp, i));
-    const std::string a = at(ap, i);
-    const Json& att = array(attachments[i], a, 4, 4);
-    h.surface = static_cast<int>(integer(att[0], at(a, 0), kViewPlane, surfaces - 1));
-    h.triangle = integer(att[1], at(a, 1), -1, std::numeric_limits<std::uint32_t>::max());
-    h.b1 = number(att[2], at(a, 2));
-    h.b2 = number(att[3], at(a, 3));
-    const bool on_mesh = h.surface >= 0 && h.surface < meshes;
-    if (on_mesh && h.triangle < 0) fail(at(a, 1), "a point on a mesh needs its triangle");
-    if (!on_mesh && h.triangle != -1) fail(at(a, 1), "only points on meshes have triangles");
-    if (normals) h.normal = vec3((*normals)[i], at(np, i));
-    const RayD ray = rays.ray(d.stroke.samples[i].x, d.stroke.samples[i].y);
-    h.t = length(h.point - ray.origin);
-    d.projection.points[i] = h;
-  }
-
-  const std::string pcp = dot(place, "pieces");
-  const Json& pieces = array(member(j, "pieces", place), pcp, kMaxStrokeSamples);
-  std::size_t next_free = 0;
-  for (std::size_t k = 0; k < pieces.size(); ++k) {
-    const std::string p = at(pcp, k);
-    const Json& pair = array(pieces[k], p, 2, 2);
-    const auto hi = static_cast<long long>(n) - 1;
-    StrokePiece piece{static_cast<std::size_t>(integer(pair[0], at(p, 0), 0, hi)),
-                      static_cast<std::size_t>(integer(pair[1], at(p, 1), 0, hi))};
-    if (piece.first > piece.last || piece.first < next_free)
-      fail(p, "pieces must be ordered, non-empty and must not overlap");
-    for (std::size_t i = piece.first; i <= piece.last; ++i)
-      if (!d.projection.points[i]) fail(p, "sample " + std::to_string(i) + " has no point");
-    next_free = piece.last + 1;
-    d.projection.pieces.push_back(piece);
-  }
-  d.curve = curve_from(member(j, "curve", place), dot(place, "curve"));
-  if (d.curve.piece_segments.size() > d.projection.pieces.size())
-    fail(dot(place, "curve.pieces"), "the curve has more pieces than the stroke");
-  return d;
 }
 
 DocumentMesh mesh_from(const Json& j, const std::string& place,
@@ -343,10 +88,60 @@ DocumentPlane plane_from(const Json& j, const std::string& place) {
   return p;
 }
 
+void read_version2(const Json& j, SurfaceCount count, Document& doc) {
+  if (const Json* u = optional_member(j, "unit")) doc.unit = string(*u, "unit", 16);
+  if (const Json* c = optional_member(j, "categories")) {
+    array(*c, "categories", kMaxDocumentItems);
+    for (std::size_t i = 0; i < c->size(); ++i) {
+      Category category = category_from((*c)[i], at("categories", i));
+      if (doc.category(category.name))
+        fail(at("categories", i), "a second category named \"" + category.name + "\"");
+      doc.categories.push_back(std::move(category));
+    }
+  }
+  if (const Json* a = optional_member(j, "annotations")) {
+    array(*a, "annotations", kMaxDocumentItems);
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const std::string place = at("annotations", i);
+      read_annotation((*a)[i], place, count, doc);
+    }
+  }
+  // Ids: positive and unique; next_id beyond every one of them.
+  std::vector<int> ids;
+  for (const DrawnStroke& s : doc.strokes)
+    ids.push_back(s.info.id);
+  for (const SurfaceCurve& c : doc.curves)
+    ids.push_back(c.info.id);
+  for (const Markup& m : doc.markups)
+    ids.push_back(m.info.id);
+  std::sort(ids.begin(), ids.end());
+  for (std::size_t i = 1; i < ids.size(); ++i)
+    if (ids[i] == ids[i - 1])
+      fail("annotations", "two annotations have the id " + std::to_string(ids[i]));
+  const int after_last = ids.empty() ? 1 : ids.back() + 1;
+  doc.next_id = after_last;
+  if (const Json* n = optional_member(j, "next_id")) {
+    doc.next_id = static_cast<int>(integer(*n, "next_id", 1, std::numeric_limits<int>::max()));
+    if (doc.next_id < after_last)
+      fail("next_id", "must be above every annotation id (" + std::to_string(after_last - 1) + ")");
+  }
+}
+
 }  // namespace
 
-std::string document_to_json(const Document& doc, const std::filesystem::path& folder) {
-  Json meshes = Json::array(), planes = Json::array(), strokes = Json::array();
+std::string document_to_json(const Document& doc_in, const std::filesystem::path& folder) {
+  // Ids are written as number_annotations() would give them; the caller's document is unchanged.
+  const bool unnumbered =
+      std::any_of(doc_in.strokes.begin(), doc_in.strokes.end(),
+                  [](auto& a) { return !a.info.id; }) ||
+      std::any_of(doc_in.curves.begin(), doc_in.curves.end(), [](auto& a) { return !a.info.id; }) ||
+      std::any_of(doc_in.markups.begin(), doc_in.markups.end(), [](auto& a) { return !a.info.id; });
+  std::optional<Document> numbered;
+  if (unnumbered) number_annotations(numbered.emplace(doc_in));
+  const Document& doc = numbered ? *numbered : doc_in;
+  const int version = doc.file_version();
+
+  Json meshes = Json::array(), planes = Json::array();
   for (const DocumentMesh& m : doc.meshes) {
     Json j = Json::object();
     j["path"] = relative_to(m.path, folder);
@@ -363,16 +158,41 @@ std::string document_to_json(const Document& doc, const std::filesystem::path& f
     j["half_height"] = p.plane.half_height;
     planes.push_back(merged(p.preserved, std::move(j)));
   }
-  for (const DrawnStroke& s : doc.strokes)
-    strokes.push_back(merged(s.preserved, stroke_value(s)));
   Json j = Json::object();
   j["format"] = "sketch3d";
-  j["version"] = kDocumentVersion;
+  j["version"] = version;
   j["meshes"] = std::move(meshes);
   j["planes"] = std::move(planes);
-  j["strokes"] = std::move(strokes);
-  return merged(doc.preserved, std::move(j)).dump(2, ' ', false, Json::error_handler_t::replace) +
-         "\n";
+  if (version == 1) {
+    Json strokes = Json::array();
+    for (const DrawnStroke& s : doc.strokes)
+      strokes.push_back(merged(s.preserved, stroke_value(s)));
+    j["strokes"] = std::move(strokes);
+    return merged(doc.preserved, std::move(j)).dump(2, ' ', false, Json::error_handler_t::replace) +
+           "\n";
+  }
+  // Version 2: every annotation in one array, in id order.
+  std::vector<std::pair<int, Json>> items;
+  for (const DrawnStroke& s : doc.strokes)
+    items.emplace_back(s.info.id, merged(s.preserved, stroke_annotation_value(s)));
+  for (const SurfaceCurve& c : doc.curves)
+    items.emplace_back(c.info.id, merged(c.preserved, curve_value(c)));
+  for (const Markup& m : doc.markups)
+    items.emplace_back(m.info.id, merged(m.preserved, markup_value(m)));
+  std::stable_sort(items.begin(), items.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  Json annotations = Json::array(), categories = Json::array();
+  for (auto& item : items)
+    annotations.push_back(std::move(item.second));
+  for (const Category& c : doc.categories)
+    categories.push_back(category_value(c));
+  j["unit"] = doc.unit;
+  j["next_id"] = doc.next_id;
+  j["categories"] = std::move(categories);
+  j["annotations"] = std::move(annotations);
+  Json top = merged(doc.preserved, std::move(j));
+  top.erase("strokes");  // version 1's list, now in "annotations"
+  return top.dump(2, ' ', false, Json::error_handler_t::replace) + "\n";
 }
 
 Document document_from_json(const std::string& text, const std::string& name,
@@ -396,6 +216,7 @@ Document document_from_json(const std::string& text, const std::string& name,
 
     Document doc;
     doc.preserved = preserve(j);
+    doc.loaded_version = static_cast<int>(v);
     const Json empty = Json::array();
     auto list = [&](const char* key) -> const Json& {
       const Json* v = optional_member(j, key);
@@ -403,14 +224,23 @@ Document document_from_json(const std::string& text, const std::string& name,
     };
     const Json& meshes = list("meshes");
     const Json& planes = list("planes");
-    const Json& strokes = list("strokes");
     for (std::size_t i = 0; i < meshes.size(); ++i)
       doc.meshes.push_back(mesh_from(meshes[i], at("meshes", i), folder));
     for (std::size_t i = 0; i < planes.size(); ++i)
       doc.planes.push_back(plane_from(planes[i], at("planes", i)));
-    for (std::size_t i = 0; i < strokes.size(); ++i)
-      doc.strokes.push_back(stroke_from(strokes[i], at("strokes", i),
-                                        static_cast<int>(doc.meshes.size()), doc.surface_count()));
+    const SurfaceCount count{static_cast<int>(doc.meshes.size()), doc.surface_count()};
+    if (v == 1) {
+      // Version 1: strokes only, numbered by their place.
+      const Json& strokes = list("strokes");
+      for (std::size_t i = 0; i < strokes.size(); ++i) {
+        doc.strokes.push_back(stroke_from(strokes[i], at("strokes", i), count));
+        doc.strokes.back().info.id = doc.take_id();
+      }
+      return doc;
+    }
+    if (optional_member(j, "strokes"))
+      fail("strokes", "version 2 keeps strokes in \"annotations\"");
+    read_version2(j, count, doc);
     return doc;
   } catch (const ShapeError& e) {
     throw parse_error(name, e);

@@ -5,6 +5,7 @@
 
 #include "atomic_file.h"
 #include "export_support.h"
+#include "sketch/document/interop.h"
 
 namespace sketch {
 
@@ -31,8 +32,10 @@ ExportFormat parse_export_format(const std::string& name) {
   if (name == "obj") return ExportFormat::obj;
   if (name == "csv") return ExportFormat::csv;
   if (name == "mrk.json") return ExportFormat::markups;
-  throw std::invalid_argument("export format must be vtp, obj, csv or mrk.json, not '" + name +
-                              "'");
+  if (name == "pp") return ExportFormat::pp;
+  if (name == "wadm.jsonld") return ExportFormat::wadm;
+  throw std::invalid_argument(
+      "export format must be vtp, obj, csv, mrk.json, pp or wadm.jsonld, not '" + name + "'");
 }
 
 ExportFormat export_format_of(const std::string& path) {
@@ -43,7 +46,15 @@ ExportFormat export_format_of(const std::string& path) {
   if (ends(".vtp")) return ExportFormat::vtp;
   if (ends(".obj")) return ExportFormat::obj;
   if (ends(".csv")) return ExportFormat::csv;
-  throw std::invalid_argument(path + ": unknown export file type (.vtp, .obj, .csv, .mrk.json)");
+  if (ends(".pp")) return ExportFormat::pp;
+  if (ends(".wadm.jsonld")) return ExportFormat::wadm;
+  throw std::invalid_argument(path +
+                              ": unknown export file type (.vtp, .obj, .csv, .mrk.json, .pp, "
+                              ".wadm.jsonld)");
+}
+
+void save_text_atomically(const std::string& path, const std::string& text) {
+  detail::write_file_atomically(path, text);
 }
 
 void export_document(const Document& document, const std::string& path, ExportFormat format,
@@ -61,6 +72,12 @@ void export_document(const Document& document, const std::string& path, ExportFo
       break;
     case ExportFormat::markups:
       write_markups(document, text, options);
+      break;
+    case ExportFormat::pp:
+      write_pickpoints(document, text, options);
+      break;
+    case ExportFormat::wadm:
+      write_web_annotations(document, text, options);
       break;
   }
   detail::write_file_atomically(path, text.str());

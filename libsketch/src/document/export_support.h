@@ -18,4 +18,7 @@ std::vector<StrokePoints> evaluate_document(const Document& document, const Expo
 /// Shortest text that reads back as the same double ("%.17g" trimmed).
 std::string number_text(double v);
 
+/// A CSV field in double quotes, inner quotes doubled.
+std::string csv_quoted(const std::string& s);
+
 }  // namespace sketch

@@ -23,7 +23,7 @@ void write_obj(const Document& document, std::ostream& out, const ExportOptions&
   out << "# sketch3d curves: one object per stroke, one polyline (l) per piece\n";
   std::size_t next = 1;  // OBJ vertex indices start at 1
   for (std::size_t s = 0; s < all.size(); ++s) {
-    out << "o " << object_name(s, document.strokes[s].label) << "\n";
+    out << "o " << object_name(s, document.strokes[s].info.label) << "\n";
     for (const auto& piece : all[s]) {
       for (const CurvePoint& p : piece)
         out << "v " << number_text(p.position.x) << " " << number_text(p.position.y) << " "

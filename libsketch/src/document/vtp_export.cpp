@@ -68,7 +68,7 @@ void write_vtp(const Document& document, std::ostream& out, const ExportOptions&
       << "\" format=\"ascii\">\n";
   for (const DrawnStroke& s : document.strokes) {
     out << "        ";
-    for (unsigned char c : s.label)
+    for (unsigned char c : s.info.label)
       out << static_cast<int>(c) << " ";
     out << "0\n";
   }

@@ -4,11 +4,17 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace sketch {
+
+struct Scene::AdjacencyCache {
+  std::once_flag once;
+  MeshAdjacency adjacency;
+};
 
 bool SurfaceFilter::allows(int surface, SurfaceKind kind) const {
   if (kind == SurfaceKind::mesh && !meshes) return false;
@@ -37,14 +43,21 @@ Scene::Surface Scene::mesh_surface(std::shared_ptr<const TriangleMesh> mesh,
                                    const AffineTransform& transform) {
   const AffineTransform placement = transform * AffineTransform::translation(mesh->origin);
   const AffineTransform inverse = placement.inverse();  // throws for a singular transform
-  return Surface{
-      SurfaceKind::mesh, std::move(mesh), std::move(bvh), transform, placement, inverse, {}};
+  Surface s{};
+  s.kind = SurfaceKind::mesh;
+  s.mesh = std::move(mesh);
+  s.bvh = std::move(bvh);
+  s.transform = transform;
+  s.placement = placement;
+  s.inverse = inverse;
+  s.adjacency = std::make_shared<AdjacencyCache>();
+  return s;
 }
 
 int Scene::add_plane(const DrawingPlane& plane) {
   if (!is_finite(plane.normal) || !is_finite(plane.point) || dot(plane.normal, plane.normal) == 0)
     throw std::invalid_argument("Scene::add_plane: the plane needs a finite point and normal");
-  Surface s{SurfaceKind::plane, nullptr, nullptr, {}, {}, {}, plane};
+  Surface s{SurfaceKind::plane, nullptr, nullptr, {}, {}, {}, plane, nullptr};
   surfaces_.push_back(std::move(s));
   return surface_count() - 1;
 }
@@ -77,7 +90,17 @@ void Scene::set_plane(int surface, const DrawingPlane& plane) {
 void Scene::set_transform(int surface, const AffineTransform& transform) {
   (void)mesh(surface);
   Surface& s = surfaces_[static_cast<std::size_t>(surface)];
-  s = mesh_surface(s.mesh, s.bvh, transform);  // throws before changing anything
+  std::shared_ptr<AdjacencyCache> adjacency = s.adjacency;  // the mesh is the same
+  s = mesh_surface(s.mesh, s.bvh, transform);               // throws before changing anything
+  s.adjacency = std::move(adjacency);
+}
+
+const MeshAdjacency& Scene::adjacency(int surface) const {
+  (void)mesh(surface);
+  const Surface& s = surfaces_[static_cast<std::size_t>(surface)];
+  AdjacencyCache& cache = *s.adjacency;
+  std::call_once(cache.once, [&] { cache.adjacency = MeshAdjacency(*s.mesh); });
+  return cache.adjacency;
 }
 
 SurfaceHit Scene::mesh_point(int index, const Surface& s, std::uint32_t triangle, double b1,

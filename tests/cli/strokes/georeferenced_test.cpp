@@ -259,9 +259,9 @@ void expect_same_drawing(const Drawing& a, const Drawing& b, const Vec3d& offset
   json_points(a.document, false, da);
   json_points(b.document, false, db);
   expect_moved(da, db, offset, "document points, curve and camera");
-  ASSERT_EQ(a.document["strokes"].size(), b.document["strokes"].size());
-  for (std::size_t s = 0; s < a.document["strokes"].size(); ++s) {
-    const Json &sa = a.document["strokes"][s], &sb = b.document["strokes"][s];
+  ASSERT_EQ(a.document["annotations"].size(), b.document["annotations"].size());
+  for (std::size_t s = 0; s < a.document["annotations"].size(); ++s) {
+    const Json &sa = a.document["annotations"][s], &sb = b.document["annotations"][s];
     ASSERT_EQ(sa["points"].size(), sb["points"].size());
     for (std::size_t i = 0; i < sa["points"].size(); ++i)
       ASSERT_EQ(sa["points"][i].is_null(), sb["points"][i].is_null()) << "point " << i;

@@ -40,7 +40,7 @@ TEST(VtpExport, LoadsInVtkXmlPolyDataReader) {
       s.samples.push_back(
           {50 + i, 150 + 40 * std::sin(i * 0.03 + k), 0.2 + i / 400.0, 0, 0, 0.001 * i});
     DrawnStroke d = draw_stroke(scene, s);
-    d.label = k ? "second <&> stroke" : "first";
+    d.info.label = k ? "second <&> stroke" : "first";
     doc.strokes.push_back(std::move(d));
   }
   const auto path = std::filesystem::temp_directory_path() /

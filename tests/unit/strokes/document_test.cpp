@@ -29,7 +29,8 @@ std::string off_text(const TriangleMesh& m) {
   return s.str();
 }
 
-/// A document with one mesh file (a sphere), one plane and three strokes.
+/// A version-1 document with one mesh file (a sphere), one plane and three strokes (the
+/// version-2 document is tested in tests/unit/annotations).
 struct Fixture {
   TempFolder folder;
   std::shared_ptr<const TriangleMesh> mesh;
@@ -44,6 +45,7 @@ struct Fixture {
     DrawingPlane floor;
     floor.point = {0, 0, -1.5};
     doc.planes.push_back({floor, nullptr});
+    doc.loaded_version = 1;
     scene = make_scene(doc, {mesh});
     const Camera c = testing::looking_down(5);
     for (int k = 0; k < 3; ++k) {
@@ -52,8 +54,9 @@ struct Fixture {
       s.samples = testing::wavy_samples(c, 120 + 40 * k, 20 + 20 * k);
       s.settings.placement = k == 2 ? Placement::meshes_then_plane : Placement::meshes;
       s.settings.on_miss = k == 1 ? OnMiss::plane : OnMiss::split;
+      s.settings.close_px = 0;  // version 1 has no closed strokes
       DrawnStroke d = draw_stroke(scene, s);
-      d.label = "stroke " + std::to_string(k) + " — ünïcode";
+      d.info.label = "stroke " + std::to_string(k) + " — ünïcode";
       d.color = {0.1 * k, 0.5, 1};
       doc.strokes.push_back(std::move(d));
     }
@@ -72,7 +75,7 @@ TEST(Document, SaveLoadSaveIsByteIdentical) {
     EXPECT_EQ(x.stroke.settings, y.stroke.settings);
     EXPECT_EQ(x.curve, y.curve);
     EXPECT_EQ(x.projection.pieces, y.projection.pieces);
-    EXPECT_EQ(x.label, y.label);
+    EXPECT_EQ(x.info.label, y.info.label);
     EXPECT_EQ(x.color, y.color);
     EXPECT_DOUBLE_EQ(x.length(), y.length());
     for (std::size_t i = 0; i < x.projection.points.size(); ++i) {
@@ -92,7 +95,7 @@ TEST(Document, SaveLoadSaveIsByteIdentical) {
   const json j = json::parse(testing::read_file_text(a));
   EXPECT_EQ(j["meshes"][0]["path"], "sphere.off");
   EXPECT_EQ(j["format"], "sketch3d");
-  EXPECT_EQ(j["version"], kDocumentVersion);
+  EXPECT_EQ(j["version"], 1);  // a version-1 document stays version 1
   EXPECT_TRUE(check_mesh_files(loaded).empty());
   // Refitting the loaded document reproduces the curves exactly (deterministic).
   Document refitted = loaded;
@@ -133,7 +136,7 @@ TEST(Document, UnknownKeysSurvive) {
   j["strokes"][1]["curve"]["knots"] = json::array();
   f.folder.write("b.sketch.json", j.dump(1));
   Document d = load_document(f.folder.file("b.sketch.json"));
-  d.strokes[1].label = "renamed";
+  d.strokes[1].info.label = "renamed";
   save_document(d, f.folder.file("c.sketch.json"));
   const json c = json::parse(testing::read_file_text(f.folder.file("c.sketch.json")));
   EXPECT_EQ(c["future_top"], j["future_top"]);
@@ -239,7 +242,7 @@ TEST(Document, BadAndHostileDocumentsGiveClearErrors) {
       {"not json at all", "not valid JSON"},
       {"[1, 2, 3]", "not a sketch3d document"},
       {R"({"format": "other", "version": 1})", "not a sketch3d document"},
-      {R"({"format": "sketch3d", "version": 2})", "newer sketch3d (document version 2"},
+      {R"({"format": "sketch3d", "version": 3})", "newer sketch3d (document version 3"},
       {R"({"format": "sketch3d", "version": "1"})", "version: expected an integer"},
       {R"({"format": "sketch3d", "version": 0})", "version: must be 1 or more"},
       {R"({"format": "sketch3d", "version": 1, "strokes": {}})", "strokes: expected an array"},

@@ -85,7 +85,7 @@ Document two_stroke_document() {
     s.samples = testing::wavy_samples(c, 200, 10 + 10 * k);
     s.settings.tolerance_px = 0.05;  // a fine fit: several segments per piece
     DrawnStroke d = draw_stroke(scene, s);
-    d.label = k ? "ridge, \"left\"" : "";
+    d.info.label = k ? "ridge, \"left\"" : "";
     doc.strokes.push_back(std::move(d));
   }
   return doc;
@@ -142,7 +142,7 @@ void expect_csv_rows(const Document& doc, const std::string& text, int steps) {
             << "stroke " << s << " piece " << k << " point " << i;
         EXPECT_NEAR(std::stod(r[7]), pieces[k][i].pressure, 1e-12) << row;
         EXPECT_NEAR(std::stod(r[6]), doc.strokes[s].width * pieces[k][i].pressure, 1e-12) << row;
-        EXPECT_EQ(r[11], doc.strokes[s].label) << row;
+        EXPECT_EQ(r[11], doc.strokes[s].info.label) << row;
       }
   }
 }

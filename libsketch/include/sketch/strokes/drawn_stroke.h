@@ -4,7 +4,13 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
+
+#include "sketch/annotations/annotation_info.h"
+#include "sketch/annotations/region.h"
+#include "sketch/annotations/surface_path.h"
 
 #include "sketch/strokes/curve.h"
 #include "sketch/strokes/projection.h"
@@ -28,25 +34,44 @@ struct DrawnStroke {
   Curve3D curve;
   double width = 0;  ///< world units at full pressure (settings.width_px at the stroke's depth)
   Color color;
-  std::string label;
+  AnnotationInfo info;  ///< id, label, category, description, tags
+  /// The stroke's bound polylines, one per piece (SurfacePath): its truth on the surface, used
+  /// for lengths, regions and exports. A piece whose walk failed (it crossed a hole between two
+  /// samples) has an empty path.
+  std::vector<SurfacePath> paths;
+  /// Closed: one piece whose last point joins its first (its ends met within
+  /// settings.close_px, or the Close command). paths[0].closed is then true too.
+  bool closed = false;
+  /// A closed stroke on a mesh may define a region (the side of a seed, or the smaller side).
+  std::optional<RegionSide> region;
   std::shared_ptr<const PreservedJson> preserved;
 
-  /// Curve length in world units.
+  /// Curve length in world units (the smooth curve; surface_length() is the polyline's).
   double length() const { return curve.length(); }
+  /// Length of the bound polylines (pieces with an empty path count their hits, straight).
+  double surface_length() const;
 };
 
-/// Projects and fits a stroke.
+/// Projects and fits a stroke and traces its paths. A one-piece stroke of at least three points
+/// whose first and last samples are within settings.close_px pixels, drawn along more than four
+/// times that, closes: its path is closed (close_path) and a straight segment from the curve's
+/// end back to its start ends the curve. When the closing walk fails, the stroke stays open.
 DrawnStroke draw_stroke(const Scene& scene, Stroke stroke);
 
-/// Fits again from the retained points (no scene needed), with the stroke's settings.
+/// Fits again from the retained points (no scene needed), with the stroke's settings; a closed
+/// stroke gets its closing segment again. The paths are kept.
 void refit(DrawnStroke& drawn);
 
-/// Projects the raw samples again with the stroke's camera and settings, then fits.
+/// Projects the raw samples again with the stroke's camera and settings, traces the paths again,
+/// then fits. A closed stroke closes its path again (an empty closed path when that walk fails);
+/// one that is no longer one piece opens and loses its region.
 void reproject(DrawnStroke& drawn, const Scene& scene);
 
 /// Moves every point attached to a mesh to where its surface, triangle and barycentrics now
-/// are (after Scene::set_transform), refreshes normals, then refits. Returns the number of
-/// points that moved. Points whose attachment no longer names a triangle are kept in place.
+/// are (after Scene::set_transform), refreshes normals, then refits. The paths' points follow
+/// their triangles the same way (paths missing for some piece are traced again). Returns the
+/// number of sample points that moved. Points whose attachment no longer names a triangle are
+/// kept in place.
 std::size_t follow_surfaces(DrawnStroke& drawn, const Scene& scene);
 
 }  // namespace sketch

@@ -15,6 +15,7 @@
 #include "sketch/geometry/plane.h"
 #include "sketch/geometry/ray.h"
 #include "sketch/mesh/mesh.h"
+#include "sketch/mesh/mesh_adjacency.h"
 #include "sketch/strokes/surface_hit.h"
 
 namespace sketch {
@@ -78,6 +79,10 @@ class Scene {
   const AffineTransform& placement(int surface) const { return at(surface).placement; }
   /// Moves a mesh (throws std::invalid_argument for a singular transform or a plane).
   void set_transform(int surface, const AffineTransform& transform);
+  /// Which triangle lies across each edge of a mesh (throws std::invalid_argument for a plane).
+  /// Built on first use, once per mesh, whichever thread asks first (the others wait); copies
+  /// of the scene share it, and moving the mesh keeps it.
+  const MeshAdjacency& adjacency(int surface) const;
 
   /// Closest hit with t > 0 over the surfaces the filter allows.
   std::optional<SurfaceHit> intersect(const RayD& ray, const SurfaceFilter& filter = {}) const;
@@ -102,6 +107,7 @@ class Scene {
   std::optional<SnappedPoint> snap(const Vec3d& point, const SnapOptions& options = {}) const;
 
  private:
+  struct AdjacencyCache;
   struct Surface {
     SurfaceKind kind;
     std::shared_ptr<const TriangleMesh> mesh;
@@ -112,6 +118,7 @@ class Scene {
     AffineTransform placement;
     AffineTransform inverse;  ///< world -> the mesh's own frame
     DrawingPlane plane;
+    std::shared_ptr<AdjacencyCache> adjacency;  ///< meshes only: built by adjacency()
   };
   static Surface mesh_surface(std::shared_ptr<const TriangleMesh> mesh,
                               std::shared_ptr<const MeshBvh> bvh, const AffineTransform& transform);

@@ -49,6 +49,9 @@ struct StrokeSettings {
   double width_px = 3;
   /// Display offset along the surface normal, in pixel footprints (avoids z-fighting).
   double display_offset_px = 0.25;
+  /// A one-piece stroke whose two ends come within this many pixels (on the screen it was drawn
+  /// on) closes: its last point joins its first. 0 never closes.
+  double close_px = 6;
 
   bool operator==(const StrokeSettings&) const = default;
 };

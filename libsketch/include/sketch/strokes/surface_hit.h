@@ -20,6 +20,8 @@ struct SurfaceHit {
   double t = 0;  ///< ray parameter in the world (point = origin + t direction)
   Vec3d point;   ///< exact point on the surface, world coordinates
   Vec3d normal;  ///< unit world normal, facing the ray's origin
+
+  bool operator==(const SurfaceHit&) const = default;
 };
 
 }  // namespace sketch

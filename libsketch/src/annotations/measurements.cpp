@@ -1,0 +1,180 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Measuring annotations: every kind's row of the measurements table, and its CSV.
+#include "sketch/annotations/measurements.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "document/export_support.h"
+
+namespace sketch {
+namespace {
+
+double distance(const Vec3d& a, const Vec3d& b) {
+  return length(b - a);
+}
+
+/// The angle at b between a and c, degrees.
+double angle_at(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
+  const Vec3d u = a - b, v = c - b;
+  const double nu = length(u), nv = length(v);
+  if (nu == 0 || nv == 0) return 0;
+  return std::atan2(length(cross(u, v)), dot(u, v)) * 180 / std::numbers::pi;
+}
+
+/// Area and perimeter of a closed path on a mesh, into the row (a note when there is none).
+void measure_region(const Scene* scene, const SurfacePath& path,
+                    const std::optional<RegionSide>& side, Measurement& row) {
+  row.perimeter = path.length();
+  if (!scene) {
+    row.note = "no meshes loaded: the enclosed area needs the mesh";
+    return;
+  }
+  if (path.points.empty() || path.points[0].surface < 0 ||
+      path.points[0].surface >= scene->surface_count() ||
+      scene->kind(path.points[0].surface) != SurfaceKind::mesh) {
+    row.note = "not on a mesh: no enclosed surface";
+    return;
+  }
+  try {
+    row.area = cut_region(*scene, path, side.value_or(RegionSide{}), RegionDetail::area_only).area;
+  } catch (const RegionError& e) {
+    row.note = e.what();
+  }
+}
+
+void measure_curve(const Scene* scene, const SurfacePath& path,
+                   const std::optional<RegionSide>& side, Measurement& row) {
+  row.kind = path.closed ? "closed" : "curve";
+  row.length = path.length();
+  row.point_count = path.points.size();
+  if (!path.points.empty())
+    row.chord = distance(path.points.front().point, path.points.back().point);
+  if (path.closed) measure_region(scene, path, side, row);
+}
+
+Measurement stroke_row(const DrawnStroke& s, const Scene* scene) {
+  Measurement row;
+  row.id = s.info.id;
+  row.label = s.info.label;
+  row.category = s.info.category;
+  // Version-1 documents store no bound polylines: trace them when the scene is at hand.
+  std::vector<SurfacePath> paths = s.paths;
+  if (paths.empty() && scene) {
+    for (const StrokePiece& piece : s.projection.pieces) {
+      try {
+        paths.push_back(trace_piece(*scene, s.projection, piece, s.stroke.camera));
+      } catch (const PathError&) {
+        paths.emplace_back();
+      }
+    }
+    if (s.closed && paths.size() == 1 && !paths[0].points.empty()) {
+      try {
+        close_path(*scene, paths[0]);
+      } catch (const PathError& e) {
+        row.note = e.what();
+      }
+    }
+  }
+  if (paths.size() == 1 && !paths[0].points.empty()) {
+    measure_curve(scene, paths[0], s.region, row);
+    return row;
+  }
+  // Several pieces (or none traced): the length of every piece, the chord end to end.
+  DrawnStroke copy;
+  copy.paths = paths;
+  copy.projection = s.projection;
+  row.kind = s.closed ? "closed" : "curve";
+  row.length = paths.empty() ? s.length() : copy.surface_length();
+  for (const SurfacePath& p : paths)
+    row.point_count += p.points.size();
+  if (!s.projection.pieces.empty()) {
+    const auto& first = s.projection.points[s.projection.pieces.front().first];
+    const auto& last = s.projection.points[s.projection.pieces.back().last];
+    if (first && last) row.chord = distance(first->point, last->point);
+  }
+  return row;
+}
+
+Measurement markup_row(const Markup& m) {
+  Measurement row;
+  row.id = m.info.id;
+  row.label = m.info.label;
+  row.category = m.info.category;
+  for (const ControlPoint& p : m.points)
+    if (p.position) {
+      row.positions.push_back(p.position->point);
+      row.normals.push_back(p.position->normal);
+    }
+  row.point_count = row.positions.size();
+  const bool complete = row.positions.size() == m.points.size();
+  switch (m.kind) {
+    case MarkupKind::landmarks:
+      row.kind = "landmark";
+      break;
+    case MarkupKind::line:
+      row.kind = "line";
+      if (complete) row.length = row.chord = distance(row.positions[0], row.positions[1]);
+      break;
+    case MarkupKind::angle:
+      row.kind = "angle";
+      if (complete) row.angle_deg = angle_at(row.positions[0], row.positions[1], row.positions[2]);
+      break;
+  }
+  if (!complete && m.kind != MarkupKind::landmarks) row.note = "not every point is placed";
+  return row;
+}
+
+void write_number(std::ostream& out, const std::optional<double>& v) {
+  out << ',';
+  if (v) out << number_text(*v);
+}
+
+}  // namespace
+
+std::vector<Measurement> measure_document(const Document& document, const Scene* scene) {
+  std::vector<Measurement> rows;
+  for (const DrawnStroke& s : document.strokes)
+    rows.push_back(stroke_row(s, scene));
+  for (const SurfaceCurve& c : document.curves) {
+    Measurement row;
+    row.id = c.info.id;
+    row.label = c.info.label;
+    row.category = c.info.category;
+    measure_curve(scene, c.path, c.region, row);
+    rows.push_back(std::move(row));
+  }
+  for (const Markup& m : document.markups)
+    rows.push_back(markup_row(m));
+  std::stable_sort(rows.begin(), rows.end(),
+                   [](const Measurement& a, const Measurement& b) { return a.id < b.id; });
+  return rows;
+}
+
+void write_measurements_csv(const std::vector<Measurement>& rows, std::ostream& out) {
+  out << "id,kind,label,category,length,surface_length,chord,area,perimeter,angle,points\n";
+  for (const Measurement& r : rows) {
+    out << r.id << ',' << r.kind << ',' << csv_quoted(r.label) << ',' << csv_quoted(r.category);
+    write_number(out, r.length);
+    write_number(out, r.surface_length);
+    write_number(out, r.chord);
+    write_number(out, r.area);
+    write_number(out, r.perimeter);
+    write_number(out, r.angle_deg);
+    out << ',';
+    if (r.kind == "landmark" || r.kind == "line" || r.kind == "angle") {
+      std::string points;
+      for (const Vec3d& p : r.positions) {
+        if (!points.empty()) points += ';';
+        points += number_text(p.x) + ' ' + number_text(p.y) + ' ' + number_text(p.z);
+      }
+      out << csv_quoted(points);
+    } else {
+      out << r.point_count;
+    }
+    out << '\n';
+  }
+}
+
+}  // namespace sketch

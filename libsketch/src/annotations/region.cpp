@@ -1,0 +1,711 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// cut_region(): the curve's points are read as mesh vertices, edge points and face points;
+// each segment is placed in the triangle that holds both its ends (or along the mesh edge
+// that does); every triangle the curve touches is split along its segments
+// (region_split.cpp); the split faces are joined across the mesh edges' pieces the curve does
+// not run along, and the untouched triangles are flooded between them; the curve must then
+// have exactly two sides.
+#include "sketch/annotations/region.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <unordered_map>
+#include <utility>
+
+#include "annotations/region_split.h"
+
+namespace sketch {
+namespace {
+
+using region_detail::SplitFace;
+using region_detail::SplitPoint;
+using region_detail::TriangleSplit;
+
+constexpr std::uint32_t kNone = 0xffffffffu;
+static_assert(kNone == MeshAdjacency::kNoTriangle);
+/// In a triangle's label: the triangle is touched by the curve (low bits: which one).
+constexpr std::uint32_t kTouched = 0x80000000u;
+/// A barycentric this close to 0 puts a point on the edge (or at the vertex): the path's
+/// contract is 1e-12.
+constexpr double kOnEdge = 1e-10;
+/// A barycentric below -kOutside: the point is not on its triangle.
+constexpr double kOutside = 1e-9;
+/// Two curve points this close (edge parameter or barycentrics) are one point.
+constexpr double kSamePoint = 1e-12;
+
+std::uint64_t edge_key(std::uint32_t a, std::uint32_t b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(a) << 32) | b;
+}
+
+std::string point_name(std::size_t i) {
+  return "point " + std::to_string(i + 1);
+}
+
+enum class Kind : std::uint8_t { vertex, edge, face };
+
+/// A point of the curve, by where it lies on the mesh.
+struct Node {
+  Kind kind = Kind::face;
+  std::uint32_t tri = 0;       ///< a triangle holding it (its binding)
+  int edge = -1;               ///< Kind::edge: the edge of `tri` it lies on
+  std::uint32_t a = 0, b = 0;  ///< vertex: a; edge: its end vertices, a < b
+  double t = 0;                ///< edge: from a (0) to b (1)
+  double b1 = 0, b2 = 0;       ///< face: barycentrics in tri
+  std::uint32_t point = 0;     ///< id in the cut mesh's points
+  Vec3d world;
+};
+
+/// A mesh edge the curve meets: its points on it, and the pieces between them it runs along.
+struct EdgeEntry {
+  std::uint32_t a = 0, b = 0;
+  std::vector<std::uint32_t> nodes;   ///< by t
+  std::vector<std::uint8_t> barrier;  ///< per piece (nodes.size() + 1)
+  std::array<std::uint32_t, 2> tris{kNone, kNone};
+};
+
+struct Touched {
+  std::uint32_t tri = 0;
+  std::vector<std::array<std::uint32_t, 2>> segments;  ///< curve nodes
+  TriangleSplit split;
+  std::uint32_t first_face = 0;
+  std::array<std::vector<std::uint32_t>, 3> edge_faces;  ///< per edge, per piece from a to b
+  std::array<const EdgeEntry*, 3> entries{};
+};
+
+/// Where a curve segment lies, to find its two sides.
+struct Segment {
+  bool along = false;
+  std::uint32_t touched = 0, index = 0;  ///< inside a triangle: which one, which segment
+  const EdgeEntry* entry = nullptr;      ///< along an edge: which one, which piece
+  std::uint32_t piece = 0;
+};
+
+class UnionFind {
+ public:
+  explicit UnionFind(std::size_t n) : parent_(n) {
+    for (std::size_t i = 0; i < n; ++i)
+      parent_[i] = static_cast<std::uint32_t>(i);
+  }
+  std::uint32_t add() {
+    parent_.push_back(static_cast<std::uint32_t>(parent_.size()));
+    return parent_.back();
+  }
+  std::uint32_t find(std::uint32_t x) {
+    while (parent_[x] != x)
+      x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(std::uint32_t a, std::uint32_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+  std::size_t size() const { return parent_.size(); }
+
+ private:
+  std::vector<std::uint32_t> parent_;
+};
+
+class Cutter {
+ public:
+  Cutter(const Scene& scene, const SurfacePath& path) : scene_(scene) { read_path(path); }
+
+  Region run(const RegionSide& side, RegionDetail detail) {
+    adjacency_ = &scene_.adjacency(surface_);
+    place_segments();
+    split_touched();
+    connect();
+    Region region = measure(side);
+    if (detail == RegionDetail::cut_mesh) build_cut(region.cut);
+    return region;
+  }
+
+ private:
+  const TriangleMesh& mesh() const { return *mesh_; }
+  std::uint32_t neighbour(std::uint32_t tri, int edge) const {
+    return adjacency_->neighbour(tri, edge);
+  }
+  Vec3d world_vertex(std::uint32_t v) const {
+    return placement_.apply_point(Vec3d(mesh().positions[v]));
+  }
+  int corner(std::uint32_t tri, std::uint32_t v) const {
+    const auto& t = mesh().triangles[tri];
+    return t[0] == v ? 0 : t[1] == v ? 1 : t[2] == v ? 2 : -1;
+  }
+  /// The edge of `tri` from u to w or from w to u, or -1.
+  int edge_with(std::uint32_t tri, std::uint32_t u, std::uint32_t w) const {
+    const auto& t = mesh().triangles[tri];
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t p = t[static_cast<std::size_t>(e)], q = t[(e + 1) % 3];
+      if ((p == u && q == w) || (p == w && q == u)) return e;
+    }
+    return -1;
+  }
+
+  void read_path(const SurfacePath& path);
+  Node classify(const SurfaceHit& hit, std::size_t index) const;
+  std::uint32_t intern(Node node);
+  void fan(std::uint32_t vertex, std::uint32_t start, std::vector<std::uint32_t>& out) const;
+  void holders(const Node& node, std::vector<std::uint32_t>& out) const;
+  bool shared_edge(const Node& a, const Node& b, std::uint32_t& tri, int& edge) const;
+  std::uint32_t touch(std::uint32_t tri);
+  void place_segments();
+  void split_touched();
+  void connect();
+  std::uint32_t face_at(std::uint32_t tri, int edge, std::uint32_t piece) const;
+  double whole_area(std::uint32_t tri) const;
+  std::uint32_t seed_root(const SurfaceHit& seed);
+  Region measure(const RegionSide& side);
+  void build_cut(CutMesh& cut);
+
+  const Scene& scene_;
+  int surface_ = -1;
+  const TriangleMesh* mesh_ = nullptr;
+  AffineTransform placement_;
+  std::array<Vec3d, 3> area_map_;  ///< local edge cross product -> world (cofactor matrix)
+  const MeshAdjacency* adjacency_ = nullptr;
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> curve_;      ///< node ids, the closing segment implied
+  std::vector<std::size_t> curve_index_;  ///< the path point of each
+  std::unordered_map<std::uint32_t, std::uint32_t> vertex_nodes_;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> edge_nodes_, face_nodes_;
+  std::unordered_map<std::uint64_t, EdgeEntry> edges_;
+  std::vector<Touched> touched_;
+  std::unordered_map<std::uint32_t, std::uint32_t> touched_of_;
+  std::vector<Segment> segments_;
+  // Faces: the split faces (touched triangles' pieces), then the regions of untouched
+  // triangles flooded between them, as union-find elements.
+  std::vector<std::uint32_t> face_touched_;
+  std::vector<double> element_area_;
+  std::vector<std::uint32_t> label_;  ///< per triangle: 0, region + 1, or kTouched | touched
+  std::optional<UnionFind> sets_;
+  std::size_t split_faces_ = 0;
+  std::uint32_t inside_ = kNone, other_ = kNone;
+};
+
+void Cutter::read_path(const SurfacePath& path) {
+  if (!path.closed) throw RegionError("The curve is not closed: a region needs a closed curve.");
+  if (path.points.empty()) throw RegionError("The curve has no points.");
+  surface_ = path.points[0].surface;
+  if (surface_ < 0 || surface_ >= scene_.surface_count())
+    throw RegionError("The curve is not on a surface of the scene.");
+  if (scene_.kind(surface_) != SurfaceKind::mesh)
+    throw RegionError("The curve lies on a drawing plane: regions are cut out of meshes only.");
+  mesh_ = &scene_.mesh(surface_);
+  placement_ = scene_.placement(surface_);
+  // The placement's linear part A maps a local cross product n of two edges to the world's
+  // as cof(A) n: columns c1 x c2, c2 x c0, c0 x c1 of A's columns.
+  const auto& a = placement_.m;
+  const Vec3d c0{a[0], a[4], a[8]}, c1{a[1], a[5], a[9]}, c2{a[2], a[6], a[10]};
+  area_map_ = {cross(c1, c2), cross(c2, c0), cross(c0, c1)};
+  for (std::size_t i = 0; i < path.points.size(); ++i) {
+    const SurfaceHit& hit = path.points[i];
+    if (hit.surface != surface_)
+      throw RegionError("The curve leaves its mesh at " + point_name(i) +
+                        ": a region lies on one mesh.");
+    const std::uint32_t id = intern(classify(hit, i));
+    if (curve_.empty() || curve_.back() != id) {
+      curve_.push_back(id);
+      curve_index_.push_back(i);
+    }
+  }
+  while (curve_.size() > 1 && curve_.back() == curve_.front()) {
+    curve_.pop_back();
+    curve_index_.pop_back();
+  }
+  if (curve_.size() < 3)
+    throw RegionError("The curve has fewer than three distinct points: it encloses nothing.");
+}
+
+Node Cutter::classify(const SurfaceHit& hit, std::size_t index) const {
+  if (hit.triangle < 0 || static_cast<std::size_t>(hit.triangle) >= mesh().triangle_count())
+    throw RegionError("The curve's " + point_name(index) + " names no triangle of its mesh.");
+  Node n;
+  n.tri = static_cast<std::uint32_t>(hit.triangle);
+  const auto& v = mesh().triangles[n.tri];
+  const std::array<double, 3> w{1 - hit.b1 - hit.b2, hit.b1, hit.b2};
+  for (double x : w)
+    if (!std::isfinite(x) || x < -kOutside || x > 1 + kOutside)
+      throw RegionError("The curve's " + point_name(index) + " is not on its triangle.");
+  const int zeros = (w[0] <= kOnEdge) + (w[1] <= kOnEdge) + (w[2] <= kOnEdge);
+  if (zeros >= 2) {
+    const int c = w[0] >= w[1] && w[0] >= w[2] ? 0 : (w[1] >= w[2] ? 1 : 2);
+    n.kind = Kind::vertex;
+    n.a = v[static_cast<std::size_t>(c)];
+    n.point = n.a;
+    n.world = world_vertex(n.a);
+  } else if (zeros == 1) {
+    const int z = w[0] <= kOnEdge ? 0 : (w[1] <= kOnEdge ? 1 : 2);
+    const int e = (z + 1) % 3;
+    const std::size_t p = static_cast<std::size_t>(e), q = (p + 1) % 3;
+    const double s = w[q] / (w[p] + w[q]);  // from corner p to corner q
+    n.kind = Kind::edge;
+    n.edge = e;
+    n.a = std::min(v[p], v[q]);
+    n.b = std::max(v[p], v[q]);
+    n.t = v[p] < v[q] ? s : w[p] / (w[p] + w[q]);
+    n.world = world_vertex(n.a) * (1 - n.t) + world_vertex(n.b) * n.t;
+  } else {
+    n.kind = Kind::face;
+    n.b1 = hit.b1;
+    n.b2 = hit.b2;
+    n.world = world_vertex(v[0]) * w[0] + world_vertex(v[1]) * w[1] + world_vertex(v[2]) * w[2];
+  }
+  return n;
+}
+
+std::uint32_t Cutter::intern(Node node) {
+  const auto id = static_cast<std::uint32_t>(nodes_.size());
+  std::vector<std::uint32_t>* same = nullptr;
+  if (node.kind == Kind::vertex) {
+    const auto [it, fresh] = vertex_nodes_.try_emplace(node.a, id);
+    if (!fresh) return it->second;
+  } else {
+    same =
+        node.kind == Kind::edge ? &edge_nodes_[edge_key(node.a, node.b)] : &face_nodes_[node.tri];
+    for (std::uint32_t k : *same) {
+      const Node& o = nodes_[k];
+      if (node.kind == Kind::edge
+              ? std::abs(o.t - node.t) <= kSamePoint
+              : std::abs(o.b1 - node.b1) <= kSamePoint && std::abs(o.b2 - node.b2) <= kSamePoint)
+        return k;
+    }
+    same->push_back(id);
+    node.point = static_cast<std::uint32_t>(mesh().positions.size() +
+                                            (nodes_.size() - vertex_nodes_.size()));
+  }
+  nodes_.push_back(node);
+  return id;
+}
+
+/// The triangles around a mesh vertex, from one of them, across the edges at the vertex.
+void Cutter::fan(std::uint32_t vertex, std::uint32_t start, std::vector<std::uint32_t>& out) const {
+  out.assign(1, start);
+  const int c0 = corner(start, vertex);
+  for (int exit0 : {c0, (c0 + 2) % 3}) {
+    std::uint32_t t = start;
+    int exit = exit0;
+    for (int step = 0; step < 4096; ++step) {
+      const std::uint32_t n = neighbour(t, exit);
+      if (n == kNone) break;
+      if (n == start) return;  // round the whole fan
+      const auto& tv = mesh().triangles[t];
+      const int entered = edge_with(n, tv[static_cast<std::size_t>(exit)], tv[(exit + 1) % 3]);
+      const int c = corner(n, vertex);
+      if (entered < 0 || c < 0) break;
+      out.push_back(n);
+      t = n;
+      exit = entered == c ? (c + 2) % 3 : c;
+    }
+  }
+}
+
+void Cutter::holders(const Node& node, std::vector<std::uint32_t>& out) const {
+  if (node.kind == Kind::vertex) return fan(node.a, node.tri, out);
+  out.assign(1, node.tri);
+  if (node.kind == Kind::edge) {
+    const std::uint32_t n = neighbour(node.tri, node.edge);
+    if (n != kNone) out.push_back(n);
+  }
+}
+
+/// Whether a and b lie on one mesh edge (then the segment between them runs along it).
+bool Cutter::shared_edge(const Node& a, const Node& b, std::uint32_t& tri, int& edge) const {
+  if (a.kind == Kind::face || b.kind == Kind::face) return false;
+  if (a.kind == Kind::edge || b.kind == Kind::edge) {
+    const Node& e = a.kind == Kind::edge ? a : b;
+    const Node& o = a.kind == Kind::edge ? b : a;
+    const bool on = o.kind == Kind::edge ? (o.a == e.a && o.b == e.b) : (o.a == e.a || o.a == e.b);
+    if (!on) return false;
+    tri = e.tri;
+    edge = e.edge;
+    return true;
+  }
+  std::vector<std::uint32_t> around;
+  fan(a.a, a.tri, around);
+  for (std::uint32_t t : around)
+    if (const int e = edge_with(t, a.a, b.a); e >= 0) {
+      tri = t;
+      edge = e;
+      return true;
+    }
+  return false;
+}
+
+std::uint32_t Cutter::touch(std::uint32_t tri) {
+  const auto [it, fresh] =
+      touched_of_.try_emplace(tri, static_cast<std::uint32_t>(touched_.size()));
+  if (fresh) touched_.push_back(Touched{tri, {}, {}, 0, {}, {}});
+  return it->second;
+}
+
+void Cutter::place_segments() {
+  for (std::uint32_t id = 0; id < nodes_.size(); ++id) {
+    const Node& n = nodes_[id];
+    if (n.kind != Kind::edge) continue;
+    EdgeEntry& e = edges_[edge_key(n.a, n.b)];
+    if (e.nodes.empty()) {
+      e.a = n.a;
+      e.b = n.b;
+      e.tris = {n.tri, neighbour(n.tri, n.edge)};
+    }
+    e.nodes.push_back(id);
+  }
+  for (auto& [key, e] : edges_) {
+    std::sort(e.nodes.begin(), e.nodes.end(),
+              [&](std::uint32_t x, std::uint32_t y) { return nodes_[x].t < nodes_[y].t; });
+    e.barrier.assign(e.nodes.size() + 1, 0);
+  }
+  std::vector<std::uint32_t> ha, hb;
+  const std::size_t count = curve_.size();
+  segments_.resize(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::uint32_t ia = curve_[i], ib = curve_[(i + 1) % count];
+    const Node &a = nodes_[ia], &b = nodes_[ib];
+    const std::string where =
+        point_name(curve_index_[i]) + " and " + point_name(curve_index_[(i + 1) % count]);
+    std::uint32_t tri = 0;
+    int edge = 0;
+    if (shared_edge(a, b, tri, edge)) {
+      const auto& v = mesh().triangles[tri];
+      EdgeEntry& e = edges_[edge_key(v[static_cast<std::size_t>(edge)], v[(edge + 1) % 3])];
+      if (e.barrier.empty()) {
+        e.a = std::min(v[static_cast<std::size_t>(edge)], v[(edge + 1) % 3]);
+        e.b = std::max(v[static_cast<std::size_t>(edge)], v[(edge + 1) % 3]);
+        e.tris = {tri, neighbour(tri, edge)};
+        e.barrier.assign(1, 0);
+      }
+      const auto place = [&](std::uint32_t id) -> std::size_t {
+        const Node& n = nodes_[id];
+        if (n.kind == Kind::vertex) return n.a == e.a ? 0 : e.nodes.size() + 1;
+        return static_cast<std::size_t>(std::find(e.nodes.begin(), e.nodes.end(), id) -
+                                        e.nodes.begin()) +
+               1;
+      };
+      const std::size_t pa = place(ia), pb = place(ib);
+      const std::size_t lo = std::min(pa, pb);
+      if (std::max(pa, pb) - lo != 1 || e.barrier[lo])
+        throw RegionError("The curve runs back over itself along a mesh edge between its " + where +
+                          ".");
+      e.barrier[lo] = 1;
+      segments_[i] = Segment{true, 0, 0, &e, static_cast<std::uint32_t>(lo)};
+      continue;
+    }
+    holders(a, ha);
+    holders(b, hb);
+    const auto it = std::find_first_of(ha.begin(), ha.end(), hb.begin(), hb.end());
+    if (it == ha.end())
+      throw RegionError("The curve's " + where +
+                        " share no triangle: the curve is broken there (it crosses a hole or "
+                        "leaves the mesh).");
+    const std::uint32_t k = touch(*it);
+    touched_[k].segments.push_back({ia, ib});
+    segments_[i] =
+        Segment{false, k, static_cast<std::uint32_t>(touched_[k].segments.size() - 1), nullptr, 0};
+  }
+  for (auto& [key, e] : edges_)
+    for (std::uint32_t t : e.tris)
+      if (t != kNone) touch(t);
+}
+
+void Cutter::split_touched() {
+  std::vector<std::uint32_t> local(nodes_.size(), kNone);
+  for (std::uint32_t k = 0; k < touched_.size(); ++k) {
+    Touched& T = touched_[k];
+    const auto& v = mesh().triangles[T.tri];
+    TriangleSplit& s = T.split;
+    s.points = {{0, 0, 0b101, v[0]}, {1, 0, 0b011, v[1]}, {0, 1, 0b110, v[2]}};
+    std::vector<std::uint32_t> seen;  // nodes with a local index, to reset
+    for (int c = 0; c < 3; ++c)
+      if (const auto it = vertex_nodes_.find(v[static_cast<std::size_t>(c)]);
+          it != vertex_nodes_.end()) {
+        local[it->second] = static_cast<std::uint32_t>(c);
+        seen.push_back(it->second);
+      }
+    // The boundary, and which piece of which mesh edge each of its steps is.
+    std::vector<std::pair<int, std::uint32_t>> steps;
+    for (int e = 0; e < 3; ++e) {
+      const std::size_t p = static_cast<std::size_t>(e), q = (p + 1) % 3;
+      s.cycle.push_back(static_cast<std::uint32_t>(p));
+      const auto it = edges_.find(edge_key(v[p], v[q]));
+      const EdgeEntry* entry = it == edges_.end() ? nullptr : &it->second;
+      T.entries[p] = entry;
+      const bool forward = v[p] < v[q];
+      const std::size_t count = entry ? entry->nodes.size() : 0;
+      for (std::size_t j = 0; j < count; ++j) {
+        const std::uint32_t id = entry->nodes[forward ? j : count - 1 - j];
+        const Node& n = nodes_[id];
+        std::array<double, 3> w{0, 0, 0};
+        w[forward ? p : q] = 1 - n.t;
+        w[forward ? q : p] = n.t;
+        local[id] = static_cast<std::uint32_t>(s.points.size());
+        seen.push_back(id);
+        s.cycle.push_back(local[id]);
+        s.points.push_back({w[1], w[2], static_cast<std::uint8_t>(1u << e), n.point});
+      }
+      for (std::size_t j = 0; j <= count; ++j)
+        steps.push_back({e, static_cast<std::uint32_t>(forward ? j : count - j)});
+      T.edge_faces[p].assign(count + 1, kNone);
+    }
+    for (const auto& seg : T.segments) {
+      std::array<std::uint32_t, 2> ends{};
+      for (int j = 0; j < 2; ++j) {
+        const std::uint32_t id = seg[static_cast<std::size_t>(j)];
+        if (local[id] == kNone) {
+          const Node& n = nodes_[id];
+          if (n.kind != Kind::face || n.tri != T.tri)
+            throw RegionError("The curve is inconsistent: a segment does not lie in its triangle.");
+          local[id] = static_cast<std::uint32_t>(s.points.size());
+          seen.push_back(id);
+          s.points.push_back({n.b1, n.b2, 0, n.point});
+        }
+        ends[static_cast<std::size_t>(j)] = local[id];
+      }
+      s.segments.push_back(ends);
+    }
+    for (std::uint32_t id : seen)
+      local[id] = kNone;
+    region_detail::split_triangle(s);
+    T.first_face = static_cast<std::uint32_t>(face_touched_.size());
+    const Vec3d p0 = world_vertex(v[0]), p1 = world_vertex(v[1]), p2 = world_vertex(v[2]);
+    const double area = length(cross(p1 - p0, p2 - p0));  // twice the triangle's
+    for (const SplitFace& f : s.faces) {
+      face_touched_.push_back(k);
+      element_area_.push_back(f.area * area);
+    }
+    for (std::size_t i = 0; i < steps.size(); ++i)
+      T.edge_faces[static_cast<std::size_t>(steps[i].first)][steps[i].second] =
+          T.first_face + s.cycle_face[i];
+  }
+  split_faces_ = face_touched_.size();
+}
+
+/// The face of touched triangle `tri` along its edge `edge`, at piece `piece` (in the mesh
+/// edge's a -> b order).
+std::uint32_t Cutter::face_at(std::uint32_t tri, int edge, std::uint32_t piece) const {
+  if (edge < 0) return kNone;
+  const auto& faces = touched_[label_[tri] & ~kTouched].edge_faces[static_cast<std::size_t>(edge)];
+  return piece < faces.size() ? faces[piece] : kNone;
+}
+
+double Cutter::whole_area(std::uint32_t tri) const {
+  const auto& v = mesh().triangles[tri];
+  const Vec3d p0(mesh().positions[v[0]]);
+  const Vec3d n = cross(Vec3d(mesh().positions[v[1]]) - p0, Vec3d(mesh().positions[v[2]]) - p0);
+  return 0.5 * length(area_map_[0] * n.x + area_map_[1] * n.y + area_map_[2] * n.z);
+}
+
+void Cutter::connect() {
+  label_.assign(mesh().triangle_count(), 0);
+  for (std::uint32_t k = 0; k < touched_.size(); ++k)
+    label_[touched_[k].tri] = kTouched | k;
+  sets_.emplace(split_faces_);
+  UnionFind& sets = *sets_;
+  // Split faces across the edges' pieces the curve does not run along.
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> to_whole;  // face, untouched triangle
+  for (const Touched& T : touched_)
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t n = neighbour(T.tri, e);
+      if (n == kNone) continue;
+      const auto& faces = T.edge_faces[static_cast<std::size_t>(e)];
+      const EdgeEntry* entry = T.entries[static_cast<std::size_t>(e)];
+      for (std::uint32_t piece = 0; piece < faces.size(); ++piece) {
+        if (entry && entry->barrier[piece]) continue;
+        if (!(label_[n] & kTouched)) {
+          to_whole.push_back({faces[piece], n});
+        } else if (const std::uint32_t g = face_at(n, adjacency_->neighbour_edge(T.tri, e), piece);
+                   g != kNone) {
+          sets.unite(faces[piece], g);
+        }
+      }
+    }
+  // Flood the untouched triangles: each flood is one element, joined to the faces it meets.
+  std::vector<std::uint32_t> stack;
+  for (const auto& [face, start] : to_whole) {
+    if (label_[start] == 0) {
+      const std::uint32_t region = static_cast<std::uint32_t>(sets.size() - split_faces_);
+      const std::uint32_t element = sets.add();
+      label_[start] = region + 1;
+      stack.assign(1, start);
+      while (!stack.empty()) {
+        const std::uint32_t w = stack.back();
+        stack.pop_back();
+        for (int e = 0; e < 3; ++e) {
+          const std::uint32_t n = neighbour(w, e);
+          if (n == kNone) continue;
+          if (label_[n] == 0) {
+            label_[n] = region + 1;
+            stack.push_back(n);
+          } else if (label_[n] & kTouched) {
+            const std::uint32_t g = face_at(n, adjacency_->neighbour_edge(w, e), 0);
+            if (g != kNone) sets.unite(g, element);
+          }
+        }
+      }
+      element_area_.push_back(0);
+    }
+    sets.unite(face, static_cast<std::uint32_t>(split_faces_ + label_[start] - 1));
+  }
+  // The floods' areas, in one pass in mesh order (cache friendly, unlike the flood's order).
+  for (std::uint32_t t = 0; t < label_.size(); ++t)
+    if (const std::uint32_t l = label_[t]; l != 0 && !(l & kTouched))
+      element_area_[split_faces_ + l - 1] += whole_area(t);
+}
+
+std::uint32_t Cutter::seed_root(const SurfaceHit& seed) {
+  if (seed.surface != surface_ || seed.triangle < 0 ||
+      static_cast<std::size_t>(seed.triangle) >= mesh().triangle_count())
+    throw RegionError("The region's seed is not on the curve's mesh.");
+  const auto tri = static_cast<std::uint32_t>(seed.triangle);
+  const std::uint32_t l = label_[tri];
+  std::uint32_t element = kNone;
+  if (l & kTouched) {
+    const Touched& T = touched_[l & ~kTouched];
+    const auto& p = T.split.points;
+    const auto inside = [&](const std::vector<std::uint32_t>& ring) {
+      bool in = false;
+      for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
+        const SplitPoint &a = p[ring[i]], &b = p[ring[j]];
+        if ((a.y > seed.b2) != (b.y > seed.b2) &&
+            seed.b1 < (b.x - a.x) * (seed.b2 - a.y) / (b.y - a.y) + a.x)
+          in = !in;
+      }
+      return in;
+    };
+    for (std::uint32_t f = 0; f < T.split.faces.size() && element == kNone; ++f) {
+      const SplitFace& face = T.split.faces[f];
+      if (inside(face.ring) && (face.hole.empty() || !inside(face.hole)))
+        element = T.first_face + f;
+    }
+  } else if (l != 0) {
+    element = static_cast<std::uint32_t>(split_faces_ + l - 1);
+  }
+  const std::uint32_t root = element == kNone ? kNone : sets_->find(element);
+  if (root == kNone || (root != inside_ && root != other_))
+    throw RegionError("The region's seed is on neither side of the curve.");
+  return root;
+}
+
+Region Cutter::measure(const RegionSide& side) {
+  UnionFind& sets = *sets_;
+  // The curve's two sides: every segment has one face on each (or one only, along the border).
+  std::vector<std::uint32_t> roots;
+  bool separates = true;
+  for (const Segment& s : segments_) {
+    std::array<std::uint32_t, 2> faces{kNone, kNone};
+    if (s.along) {
+      for (std::size_t j = 0; j < 2; ++j) {
+        const std::uint32_t t = s.entry->tris[j];
+        if (t == kNone) continue;
+        const int e = edge_with(t, s.entry->a, s.entry->b);
+        const auto& ef = touched_[label_[t] & ~kTouched].edge_faces[static_cast<std::size_t>(e)];
+        faces[j] = ef[s.piece];
+      }
+    } else {
+      faces = touched_[s.touched].split.segment_faces[s.index];
+      faces[0] += touched_[s.touched].first_face;
+      faces[1] += touched_[s.touched].first_face;
+    }
+    std::array<std::uint32_t, 2> r{kNone, kNone};
+    for (std::size_t j = 0; j < 2; ++j)
+      if (faces[j] != kNone) {
+        r[j] = sets.find(faces[j]);
+        if (std::find(roots.begin(), roots.end(), r[j]) == roots.end()) roots.push_back(r[j]);
+      }
+    if (r[0] != kNone && r[0] == r[1]) separates = false;
+  }
+  if (!separates || roots.size() != 2)
+    throw RegionError(
+        "The curve does not separate the surface: it crosses itself or runs around a handle.");
+  std::vector<double> area(sets.size(), 0);
+  for (std::uint32_t e = 0; e < sets.size(); ++e)
+    area[sets.find(e)] += element_area_[e];
+  inside_ = roots[0];
+  other_ = roots[1];
+  if (side.seed) {
+    if (seed_root(*side.seed) != inside_) std::swap(inside_, other_);
+  } else if (area[other_] < area[inside_]) {
+    std::swap(inside_, other_);
+  }
+  Region region;
+  region.surface = surface_;
+  region.area = area[inside_];
+  region.complement_area = area[other_];
+  for (std::size_t i = 0; i < curve_.size(); ++i)
+    region.perimeter +=
+        length(nodes_[curve_[(i + 1) % curve_.size()]].world - nodes_[curve_[i]].world);
+  // Triangles wholly inside, and the split ones.
+  const std::size_t regions = sets.size() - split_faces_;
+  std::vector<std::uint8_t> region_inside(regions);
+  for (std::size_t r = 0; r < regions; ++r)
+    region_inside[r] = sets.find(static_cast<std::uint32_t>(split_faces_ + r)) == inside_;
+  for (std::uint32_t t = 0; t < label_.size(); ++t) {
+    const std::uint32_t l = label_[t];
+    if (l == 0) continue;
+    if (!(l & kTouched)) {
+      if (region_inside[l - 1]) region.inside_triangles.push_back(t);
+      continue;
+    }
+    const Touched& T = touched_[l & ~kTouched];
+    bool in = false, out = false;
+    for (std::uint32_t f = 0; f < T.split.faces.size(); ++f)
+      (sets.find(T.first_face + f) == inside_ ? in : out) = true;
+    if (in && !out) region.inside_triangles.push_back(t);
+    if (in && out) region.split_triangles.push_back(t);
+  }
+  return region;
+}
+
+void Cutter::build_cut(CutMesh& cut) {
+  UnionFind& sets = *sets_;
+  const std::size_t nv = mesh().positions.size();
+  cut.points.resize(nv + nodes_.size() - vertex_nodes_.size());
+  for (std::uint32_t i = 0; i < nv; ++i)
+    cut.points[i] = world_vertex(i);
+  for (const Node& n : nodes_)
+    if (n.kind != Kind::vertex) cut.points[n.point] = n.world;
+  const std::size_t regions = sets.size() - split_faces_;
+  std::vector<std::uint8_t> region_inside(regions);
+  for (std::size_t r = 0; r < regions; ++r)
+    region_inside[r] = sets.find(static_cast<std::uint32_t>(split_faces_ + r)) == inside_;
+  const std::size_t nt = mesh().triangle_count();
+  cut.triangles.reserve(nt + 2 * split_faces_);
+  cut.inside.reserve(nt + 2 * split_faces_);
+  cut.source_triangle.reserve(nt + 2 * split_faces_);
+  std::vector<std::array<std::uint32_t, 3>> pieces;
+  for (std::uint32_t t = 0; t < nt; ++t) {
+    const std::uint32_t l = label_[t];
+    if (!(l & kTouched)) {
+      // Flooded triangles were reached across edges, so they are usable.
+      if (l == 0 && !triangle_usable(mesh(), t)) continue;
+      cut.triangles.push_back(mesh().triangles[t]);
+      cut.inside.push_back(l != 0 && region_inside[l - 1]);
+      cut.source_triangle.push_back(t);
+      continue;
+    }
+    const Touched& T = touched_[l & ~kTouched];
+    for (std::uint32_t f = 0; f < T.split.faces.size(); ++f) {
+      pieces.clear();
+      region_detail::triangulate_face(T.split, T.split.faces[f], pieces);
+      const bool in = sets.find(T.first_face + f) == inside_;
+      for (const auto& piece : pieces) {
+        cut.triangles.push_back({T.split.points[piece[0]].point, T.split.points[piece[1]].point,
+                                 T.split.points[piece[2]].point});
+        cut.inside.push_back(in);
+        cut.source_triangle.push_back(t);
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Region cut_region(const Scene& scene, const SurfacePath& path, const RegionSide& side,
+                  RegionDetail detail) {
+  Cutter cutter(scene, path);
+  return cutter.run(side, detail);
+}
+
+}  // namespace sketch

@@ -1,0 +1,120 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Annotating in the app with real mouse events under a virtual X server: a stroke whose ends
+// meet closes and bounds a region; undo and redo give back identical documents.
+#include <QApplication>
+#include <QMouseEvent>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <numbers>
+
+#include "app_test_support.h"
+#include "document_files.h"
+#include "main_window.h"
+#include "session.h"
+#include "sketch/annotations/measurements.h"
+#include "sketch/document/document.h"
+
+using namespace sketch;
+using namespace sketch::gui;
+
+namespace {
+
+void send_mouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button) {
+  const Qt::MouseButtons buttons = type == QEvent::MouseButtonRelease ? Qt::NoButton : button;
+  QMouseEvent e(type, pos, w->mapToGlobal(pos.toPoint()), button, buttons, Qt::NoModifier);
+  QApplication::sendEvent(w, &e);
+}
+
+/// Drags the left button around an ellipse centred in the view, stopping `gap` of the way
+/// short of a full turn.
+void drag_loop(QWidget* v, double gap) {
+  const double cx = 0.5 * v->width(), cy = 0.5 * v->height();
+  const double rx = 0.12 * v->width(), ry = 0.12 * v->height();
+  const int n = 120;
+  auto point = [&](int i) {
+    const double a = 2 * std::numbers::pi * (1 - gap) * i / n;
+    return QPointF(cx + rx * std::cos(a), cy + ry * std::sin(a));
+  };
+  send_mouse(v, QEvent::MouseButtonPress, point(0), Qt::LeftButton);
+  for (int i = 1; i <= n; ++i)
+    send_mouse(v, QEvent::MouseMove, point(i), Qt::LeftButton);
+  send_mouse(v, QEvent::MouseButtonRelease, point(n), Qt::LeftButton);
+}
+
+std::string json_of(const Session& s) {
+  return document_to_json(s.document(), "/");
+}
+
+}  // namespace
+
+class AnnotationAppTest : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  QString sphere_;
+
+  std::unique_ptr<MainWindow> open_sphere() {
+    auto w = std::make_unique<MainWindow>();
+    w->resize(900, 640);
+    w->show();
+    QSignalSpy opened(&w->files(), &DocumentFiles::opened);
+    w->files().new_document({sphere_}, {}, false);
+    if (!opened.wait(60000)) qFatal("the mesh did not load");
+    QTest::qWait(50);
+    Camera c;
+    c.position = {0, 0, 6};
+    c.focal_point = {0, 0, 0};
+    c.view_up = {0, 1, 0};
+    c.view_angle = 30;
+    w->view().camera_controller().apply(c);
+    w->view().render();
+    return w;
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    sphere_ = testing::write_unit_sphere(dir_.path() + "/sphere.off", 48, 96);
+  }
+
+  void aLoopWhoseEndsMeetClosesAndBoundsARegion() {
+    auto w = open_sphere();
+    const std::string before = json_of(w->session());
+    drag_loop(&w->view(), 0.005);  // the ends about 3 px apart
+    const auto& strokes = w->session().document().strokes;
+    QCOMPARE(strokes.size(), std::size_t{1});
+    QVERIFY(strokes[0].closed);
+    QCOMPARE(strokes[0].info.id, 1);
+    QVERIFY(strokes[0].paths.size() == 1 && strokes[0].paths[0].closed);
+    const auto rows = measure_document(w->session().document(), &w->session().scene());
+    QCOMPARE(rows.size(), std::size_t{1});
+    QCOMPARE(QString::fromStdString(rows[0].kind), QString("closed"));
+    QVERIFY2(rows[0].area.has_value(), rows[0].note.c_str());
+    // The patch of the unit sphere facing the camera: more than nothing, less than half.
+    QVERIFY(*rows[0].area > 0.05 && *rows[0].area < 2 * std::numbers::pi);
+    const std::string after = json_of(w->session());
+
+    // Undo gives back the document as it was, byte for byte (the id goes back too); redo
+    // gives back the closed stroke with the same id.
+    w->session().undo_stack()->undo();
+    QCOMPARE(QString::fromStdString(json_of(w->session())), QString::fromStdString(before));
+    w->session().undo_stack()->redo();
+    QCOMPARE(QString::fromStdString(json_of(w->session())), QString::fromStdString(after));
+  }
+
+  void aLoopWithAGapStaysOpen() {
+    auto w = open_sphere();
+    drag_loop(&w->view(), 0.08);  // about 40 px apart
+    const auto& strokes = w->session().document().strokes;
+    QCOMPARE(strokes.size(), std::size_t{1});
+    QVERIFY(!strokes[0].closed);
+    QCOMPARE(QString::fromStdString(measure_document(w->session().document())[0].kind),
+             QString("curve"));
+  }
+};
+
+QTEST_MAIN(AnnotationAppTest)
+#include "annotation_app_test.moc"

@@ -1,0 +1,279 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Closing strokes, measuring and cutting regions from the command line.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+#include "cli_runner.h"
+#include "sketch/mesh/off_file.h"
+#include "sketch/mesh/ply_file.h"
+
+namespace sketch::testing {
+namespace {
+
+using Json = nlohmann::json;
+const std::string kData = SKETCH_DOCUMENTS_DATA;
+
+std::string shell_word(const std::filesystem::path& p) {
+  return "'" + p.string() + "'";
+}
+
+/// Projects the loop stroke onto the sphere into `doc` with the extra options.
+CliResult project_loop(const std::filesystem::path& doc, const std::string& options = "") {
+  return run_cli("project --mesh " + shell_word(kData + "/sphere.off") + " --camera " +
+                 shell_word(kData + "/camera.json") + " --stroke " +
+                 shell_word(kData + "/loop_stroke.csv") + " --label rim " + options + " --out " +
+                 shell_word(doc));
+}
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::string cell;
+    bool quoted_cell = false;
+    for (char c : line) {
+      if (c == '"') quoted_cell = !quoted_cell;
+      if (c == ',' && !quoted_cell) {
+        cells.push_back(cell);
+        cell.clear();
+      } else {
+        cell += c;
+      }
+    }
+    cells.push_back(cell);
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+/// The numbers of the ASCII DataArray named `name` in a VTP file.
+std::vector<double> vtp_array(const std::string& text, const std::string& name) {
+  const auto at = text.find("Name=\"" + name + "\"");
+  if (at == std::string::npos) return {};
+  const auto begin = text.find('>', at) + 1;
+  const auto end = text.find("</DataArray>", begin);
+  std::istringstream in(text.substr(begin, end - begin));
+  std::vector<double> out;
+  for (double v; in >> v;)
+    out.push_back(v);
+  return out;
+}
+
+/// The Float64 points of a VTP file (the first DataArray after <Points>).
+std::vector<double> vtp_points(const std::string& text) {
+  const auto at = text.find("<Points>");
+  const auto begin = text.find('>', text.find("<DataArray", at)) + 1;
+  std::istringstream in(text.substr(begin, text.find("</DataArray>", begin) - begin));
+  std::vector<double> out;
+  for (double v; in >> v;)
+    out.push_back(v);
+  return out;
+}
+
+double triangle_area(const std::vector<double>& p, std::size_t a, std::size_t b, std::size_t c) {
+  const double u[3] = {p[3 * b] - p[3 * a], p[3 * b + 1] - p[3 * a + 1],
+                       p[3 * b + 2] - p[3 * a + 2]};
+  const double v[3] = {p[3 * c] - p[3 * a], p[3 * c + 1] - p[3 * a + 1],
+                       p[3 * c + 2] - p[3 * a + 2]};
+  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+                       u[0] * v[1] - u[1] * v[0]};
+  return 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+}
+
+double mesh_area(const TriangleMesh& m) {
+  double area = 0;
+  for (const auto& t : m.triangles) {
+    const Vec3d a = m.world_position(t[0]), b = m.world_position(t[1]), c = m.world_position(t[2]);
+    area += 0.5 * length(cross(b - a, c - a));
+  }
+  return area;
+}
+
+/// The area of the unit sphere seen inside the closed pen path, from the camera of camera.json
+/// (perspective, at (0, 0, 5), 30 degrees, 400 x 300): integrated over the sphere itself, an
+/// independent reckoning of what the region cut out of the tessellated sphere should measure.
+double sphere_area_inside_stroke() {
+  std::vector<std::pair<double, double>> polygon;
+  std::istringstream in(read_text(kData + "/loop_stroke.csv"));
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    double x, y;
+    char comma;
+    std::istringstream l(line);
+    l >> x >> comma >> y;
+    polygon.emplace_back(x, y);
+  }
+  const double t = std::tan(15 * std::numbers::pi / 180);
+  auto inside = [&](double px, double py) {
+    bool in = false;
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+      const auto [xi, yi] = polygon[i];
+      const auto [xj, yj] = polygon[j];
+      if ((yi > py) != (yj > py) && px < (xj - xi) * (py - yi) / (yj - yi) + xi) in = !in;
+    }
+    return in;
+  };
+  const int n_theta = 900, n_phi = 1800;
+  const double theta_max = 0.8, d_theta = theta_max / n_theta, d_phi = 2 * std::numbers::pi / n_phi;
+  double area = 0;
+  for (int i = 0; i < n_theta; ++i) {
+    const double theta = (i + 0.5) * d_theta;
+    for (int k = 0; k < n_phi; ++k) {
+      const double phi = (k + 0.5) * d_phi;
+      const double X = std::sin(theta) * std::cos(phi), Y = std::sin(theta) * std::sin(phi),
+                   Z = std::cos(theta);
+      const double x = 200 + X / (5 - Z) / (t * 400.0 / 300.0) * 200;
+      const double y = 150 + Y / (5 - Z) / t * 150;
+      if (Z > 0.2 && inside(x, y)) area += std::sin(theta) * d_theta * d_phi;
+    }
+  }
+  return area;
+}
+
+TEST(CliClosing, AStrokeWhoseEndsMeetCloses) {
+  ScratchDir dir;
+  const CliResult r = project_loop(dir.file("loop.sketch.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find(", closed"), std::string::npos) << r.err;
+  const Json doc = Json::parse(read_text(dir.file("loop.sketch.json")));
+  EXPECT_EQ(doc["version"], 2);
+  const Json& stroke = doc["annotations"][0];
+  EXPECT_EQ(stroke["id"], 1);
+  EXPECT_EQ(stroke["kind"], "stroke");
+  EXPECT_EQ(stroke["closed"], true);
+  EXPECT_EQ(stroke["paths"][0]["closed"], true);
+  EXPECT_EQ(stroke["settings"]["close_px"], 6);
+  // The ends are about 4 px apart: 3 px is too little to close.
+  const CliResult open = project_loop(dir.file("open.sketch.json"), "--close-px 3");
+  ASSERT_EQ(open.status, 0) << open.err;
+  EXPECT_EQ(open.err.find(", closed"), std::string::npos) << open.err;
+  EXPECT_EQ(Json::parse(read_text(dir.file("open.sketch.json")))["annotations"][0]["closed"],
+            false);
+  const CliResult bad = project_loop(dir.file("bad.sketch.json"), "--close-px -1");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("--close-px must not be negative"), std::string::npos) << bad.err;
+}
+
+TEST(CliMeasure, ClosedCurveOnTheScanHasAreaAndPerimeter) {
+  ScratchDir dir;
+  ASSERT_EQ(project_loop(dir.file("loop.sketch.json")).status, 0);
+  const CliResult r = run_cli("measure " + shell_word(dir.file("loop.sketch.json")) + " --csv " +
+                              shell_word(dir.file("m.csv")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("1 annotations (unit: mm)"), std::string::npos) << r.err;
+  const auto rows = csv_rows(read_text(dir.file("m.csv")));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"id", "kind", "label", "category", "length", "surface_length",
+                                      "chord", "area", "perimeter", "angle", "points"}));
+  const auto& row = rows[1];
+  ASSERT_EQ(row.size(), 11u);
+  EXPECT_EQ(row[0], "1");
+  EXPECT_EQ(row[1], "closed");
+  EXPECT_EQ(row[2], "\"rim\"");
+  const double area = std::stod(row[7]), perimeter = std::stod(row[8]);
+  // The smaller side, the patch facing the camera: as the sphere itself has it, within the
+  // tessellation's error (the mesh's area is 0.4% below the sphere's) and the integration's.
+  const double expected = sphere_area_inside_stroke();
+  EXPECT_NEAR(area, expected, 0.01 * expected);
+  EXPECT_DOUBLE_EQ(perimeter, std::stod(row[4]));
+  // Without the meshes there is no area, and stderr says why.
+  const CliResult bare =
+      run_cli("measure " + shell_word(dir.file("loop.sketch.json")) + " --no-meshes");
+  ASSERT_EQ(bare.status, 0) << bare.err;
+  EXPECT_EQ(csv_rows(bare.out)[1][7], "");
+  EXPECT_NE(bare.err.find("annotation 1: no meshes loaded"), std::string::npos) << bare.err;
+}
+
+TEST(CliRegion, TheCutMeshCarriesRegionAndSourceTriangle) {
+  ScratchDir dir;
+  ASSERT_EQ(project_loop(dir.file("loop.sketch.json")).status, 0);
+  const CliResult m = run_cli("measure " + shell_word(dir.file("loop.sketch.json")));
+  ASSERT_EQ(m.status, 0) << m.err;
+  const double area = std::stod(csv_rows(m.out)[1][7]);
+  const CliResult r = run_cli("region " + shell_word(dir.file("loop.sketch.json")) + " --out " +
+                              shell_word(dir.file("cut.vtp")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string vtp = read_text(dir.file("cut.vtp"));
+  const auto region = vtp_array(vtp, "region"), source = vtp_array(vtp, "source_triangle");
+  const auto connectivity = vtp_array(vtp, "connectivity");
+  const auto points = vtp_points(vtp);
+  const TriangleMesh sphere = read_off_file(kData + "/sphere.off");
+  ASSERT_EQ(region.size(), source.size());
+  ASSERT_EQ(connectivity.size(), 3 * region.size());
+  EXPECT_GT(region.size(), sphere.triangle_count());  // the crossed triangles are split
+  double inside = 0, total = 0;
+  for (std::size_t f = 0; f < region.size(); ++f) {
+    EXPECT_TRUE(region[f] == 0 || region[f] == 1) << f;
+    EXPECT_GE(source[f], 0);
+    EXPECT_LT(source[f], static_cast<double>(sphere.triangle_count()));
+    const double a = triangle_area(points, static_cast<std::size_t>(connectivity[3 * f]),
+                                   static_cast<std::size_t>(connectivity[3 * f + 1]),
+                                   static_cast<std::size_t>(connectivity[3 * f + 2]));
+    total += a;
+    if (region[f] == 1) inside += a;
+  }
+  EXPECT_NEAR(inside, area, 1e-9 * area);
+  EXPECT_NEAR(total, mesh_area(sphere), 1e-12 * total);
+  // The region alone, as PLY, reads back as a mesh with just the inside faces.
+  const CliResult ply = run_cli("region " + shell_word(dir.file("loop.sketch.json")) +
+                                " --inside-only --out " + shell_word(dir.file("inside.ply")));
+  ASSERT_EQ(ply.status, 0) << ply.err;
+  const TriangleMesh alone = read_ply_file(dir.file("inside.ply").string());
+  std::size_t inside_faces = 0;
+  for (double v : region)
+    inside_faces += v == 1;
+  EXPECT_EQ(alone.triangle_count(), inside_faces);
+  EXPECT_NEAR(mesh_area(alone), area, 1e-6 * area);  // PLY positions are read as floats
+}
+
+TEST(CliRegion, ClearErrors) {
+  ScratchDir dir;
+  ASSERT_EQ(project_loop(dir.file("open.sketch.json"), "--close-px 0").status, 0);
+  const std::string doc = shell_word(dir.file("open.sketch.json"));
+  struct Case {
+    std::string args, message;
+  };
+  const Case cases[] = {
+      {"region " + doc + " --out " + shell_word(dir.file("x.vtp")),
+       "has no closed curve on a mesh"},
+      {"region " + doc + " --id 9 --out " + shell_word(dir.file("x.vtp")),
+       "annotation 9 is not a closed curve"},
+      {"region " + doc + " --out " + shell_word(dir.file("x.stl")), "name it .vtp, .ply or .obj"},
+      {"measure " + doc + " --mesh a.off --mesh b.off", "give one --mesh for each"},
+      {"measure", "measure needs one document"},
+  };
+  for (const Case& c : cases) {
+    const CliResult r = run_cli(c.args);
+    EXPECT_EQ(r.status, 2) << c.args;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.file("x.vtp")));
+  }
+}
+
+TEST(CliMeasure, AVersion1DocumentIsMeasuredOnItsMesh) {
+  ScratchDir dir;
+  std::filesystem::copy(kData + "/version1_loop.sketch.json", dir.file("old.sketch.json"));
+  std::filesystem::copy(kData + "/sphere.off", dir.file("sphere.off"));
+  const CliResult r = run_cli("measure " + shell_word(dir.file("old.sketch.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(r.out);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][1], "curve");  // version 1 had no closed strokes
+  EXPECT_GT(std::stod(rows[1][4]), 2.0);
+  // Measuring changes nothing: the file is still version 1.
+  EXPECT_EQ(read_text(dir.file("old.sketch.json")),
+            read_text(kData + "/version1_loop.sketch.json"));
+}
+
+}  // namespace
+}  // namespace sketch::testing

@@ -1,0 +1,20 @@
+# SPDX-License-Identifier: BSD-3-Clause
+# Annotations: bound surface polylines, regions and their areas, landmarks, measurements.
+add_executable(sketch_annotations_tests
+  annotation_document_test.cpp
+  markups_test.cpp
+  measurements_test.cpp
+  mesh_adjacency_test.cpp
+  region_pipeline_test.cpp
+  region_test.cpp
+  surface_path_test.cpp
+  ../strokes/schema_check.cpp
+  ../strokes/strokes_test_support.cpp
+)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(sketch_annotations_tests PRIVATE sketch::sketch nlohmann_json::nlohmann_json
+  GTest::gtest_main)
+target_compile_definitions(sketch_annotations_tests PRIVATE
+  SKETCH_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+  SKETCH_SCHEMA="${CMAKE_SOURCE_DIR}/docs/sketch.schema.json")
+gtest_discover_tests(sketch_annotations_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
