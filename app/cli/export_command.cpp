@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// sketch3d-cli export DOC [--format vtp|obj|csv|mrk.json] --out F [--coordinates LPS|RAS]
+// sketch3d-cli export DOC [--format vtp|obj|csv|mrk.json|pp|wadm.jsonld] --out F
+//                    [--coordinates LPS|RAS]
 #include <cstdio>
 
 #include "cli/arguments.h"
@@ -30,7 +31,8 @@ int run_export(const std::vector<std::string>& argv) {
   for (const std::string& w : check_mesh_files(doc))
     std::fprintf(stderr, "sketch3d-cli export: %s: warning: %s\n", in_path.c_str(), w.c_str());
   export_document(doc, out_path, format, options);
-  std::fprintf(stderr, "export: %zu strokes to %s\n", doc.strokes.size(), out_path.c_str());
+  std::fprintf(stderr, "export: %zu strokes, %zu curves, %zu markups to %s\n", doc.strokes.size(),
+               doc.curves.size(), doc.markups.size(), out_path.c_str());
   return 0;
 }
 

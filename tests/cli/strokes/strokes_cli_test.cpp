@@ -262,18 +262,22 @@ TEST(CliProject, DocumentThenFitThenExportEveryFormat) {
   }
   {
     SCOPED_TRACE("mrk.json");
+    // Slicer gets the curve's truth on the surface: its bound polyline, point for point.
     const auto m = nlohmann::json::parse(read_text(in.dir.file("curve.mrk.json")));
+    ASSERT_EQ(stroke.paths.size(), pieces.size());
     EXPECT_EQ(m["markups"].size(), pieces.size());
     for (std::size_t k = 0; k < pieces.size() && k < m["markups"].size(); ++k) {
       const auto& curve = m["markups"][k];
       EXPECT_EQ(curve["type"], "Curve");
       EXPECT_EQ(curve["coordinateSystem"], "LPS");
       const auto& points = curve["controlPoints"];
-      ASSERT_EQ(points.size(), pieces[k].size());
-      for (std::size_t i = 0; i < pieces[k].size(); ++i) {
+      const auto& path = stroke.paths[k].points;
+      ASSERT_GT(path.size(), 1u);
+      ASSERT_EQ(points.size(), path.size());
+      for (std::size_t i = 0; i < path.size(); ++i) {
         const auto& p = points[i]["position"];
         EXPECT_TRUE(same_point({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()},
-                               pieces[k][i].position))
+                               path[i].point))
             << k << " " << i;
       }
     }
