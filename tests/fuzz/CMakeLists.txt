@@ -98,17 +98,34 @@ find_package(nlohmann_json 3 REQUIRED)
 set(src ${CMAKE_SOURCE_DIR}/libsketch/src)
 set(camera_sources ${src}/camera/camera.cpp ${src}/camera/camera_json.cpp
   ${src}/document/json_reading.cpp)
-set(fuzz_document_sources document_fuzz.cpp ${camera_sources} ${src}/document/document_json.cpp
-  ${src}/document/preserved_json.cpp ${src}/geometry/affine_transform.cpp
-  ${src}/strokes/stroke.cpp ${src}/strokes/bezier.cpp ${src}/strokes/curve.cpp
-  ${src}/strokes/curve_fitting.cpp ${src}/strokes/resample.cpp ${src}/strokes/smoothing.cpp)
 set(fuzz_camera_sources camera_fuzz.cpp ${camera_sources})
 set(fuzz_stroke_csv_sources stroke_csv_fuzz.cpp ${src}/strokes/stroke_csv.cpp
   ${src}/strokes/stroke.cpp)
 set(fuzz_ray_file_sources ray_file_fuzz.cpp ${CMAKE_SOURCE_DIR}/app/cli/ray_file.cpp)
-foreach(name document camera stroke_csv ray_file)
+foreach(name camera stroke_csv ray_file)
   sketch_fuzz_target(${name} SECONDS ${SKETCH_FUZZ_TEXT_SECONDS}
     SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name} SOURCES ${fuzz_${name}_sources})
   target_include_directories(fuzz_${name} PRIVATE ${src} ${CMAKE_SOURCE_DIR}/app)
   target_link_libraries(fuzz_${name} PRIVATE nlohmann_json::nlohmann_json)
+endforeach()
+
+# The document and the importers reach most of libsketch (strokes, surface paths, the scene and
+# its BVH): those targets link all of libsketch built again with the sanitizers.
+get_target_property(core_sources sketch SOURCES)
+list(TRANSFORM core_sources PREPEND ${CMAKE_SOURCE_DIR}/libsketch/ REGEX "^src/")
+add_library(sketch_fuzz_core STATIC ${core_sources})
+target_include_directories(sketch_fuzz_core PUBLIC ${CMAKE_SOURCE_DIR}/libsketch/include
+  PRIVATE ${src})
+target_compile_features(sketch_fuzz_core PUBLIC cxx_std_20)
+# The whole copy at the portable SIMD level (x86-64-v2), which the kernels need.
+target_compile_options(sketch_fuzz_core PRIVATE -g -O1 -fno-omit-frame-pointer -ffp-contract=off
+  -march=x86-64-v2 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
+target_compile_definitions(sketch_fuzz_core PRIVATE SKETCH_SIMD_LEVEL_SSE4)
+find_package(TBB REQUIRED)
+target_link_libraries(sketch_fuzz_core PRIVATE nlohmann_json::nlohmann_json PUBLIC TBB::tbb)
+foreach(name document interop)
+  sketch_fuzz_target(${name} SECONDS ${SKETCH_FUZZ_TEXT_SECONDS}
+    SEEDS ${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name} SOURCES ${name}_fuzz.cpp)
+  target_include_directories(fuzz_${name} PRIVATE ${src})
+  target_link_libraries(fuzz_${name} PRIVATE sketch_fuzz_core nlohmann_json::nlohmann_json)
 endforeach()
