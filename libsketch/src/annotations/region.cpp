@@ -26,11 +26,11 @@ constexpr std::uint32_t kNone = 0xffffffffu;
 static_assert(kNone == MeshAdjacency::kNoTriangle);
 /// In a triangle's label: the triangle is touched by the curve (low bits: which one).
 constexpr std::uint32_t kTouched = 0x80000000u;
-/// A barycentric this close to 0 puts a point on the edge (or at the vertex): the path's
-/// contract is 1e-12.
-constexpr double kOnEdge = 1e-10;
-/// A barycentric below -kOutside: the point is not on its triangle.
-constexpr double kOutside = 1e-9;
+/// A barycentric this close to 0 puts a point on the edge (or vertex): the walk's tolerance
+/// (surface_path.cpp), which may leave such a point from a triangle across that edge.
+constexpr double kOnEdge = 1e-9;
+/// Below -kOutside: not on its triangle. Ray hits carry float barycentrics (b1 + b2 = 1 + 2e-8).
+constexpr double kOutside = 1e-6;
 /// Two curve points this close (edge parameter or barycentrics) are one point.
 constexpr double kSamePoint = 1e-12;
 

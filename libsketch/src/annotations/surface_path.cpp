@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
@@ -67,6 +68,20 @@ class Walker {
   /// The point at `s` along edge e of the triangle (one barycentric exactly 0), facing like
   /// `facing`.
   SurfaceHit crossing(std::uint32_t triangle, int e, double s, const Vec3d& facing) const;
+  /// One way along the cut from `from`: where it is, and what it has walked.
+  struct Way {
+    enum State { walking, arrived, failed } state = walking;
+    std::uint32_t current = 0;
+    int exit = -1;
+    Sides here{};  ///< of `current`
+    std::vector<SurfaceHit> out;
+    double length = 0;
+    std::size_t steps = 0;
+    std::string error;
+  };
+  /// Crosses `w.exit` into the next triangle (arriving when it holds `to`).
+  void step(Way& w, const std::function<bool(std::uint32_t)>& is_end, const SurfaceHit& to,
+            std::size_t max_triangles, const std::string& where) const;
   /// Appends `to`, reached in triangle `last` (preceded by itself bound to `last` when that is
   /// not its own triangle).
   void finish(std::vector<SurfaceHit>& out, std::uint32_t last, const SurfaceHit& to) const;
@@ -154,57 +169,75 @@ std::vector<SurfaceHit> Walker::walk(const SurfaceHit& from, const SurfaceHit& t
       return out;
     }
 
-  // Leave the first triangle through the crossing farthest towards `to`: the one ahead of
-  // `from` on the line where the plane meets the triangle.
-  const Vec3d ahead = to.point - from.point;
-  std::uint32_t current = kNone;
-  int exit = -1;
-  Sides here{};  // of `current`
-  double best = -std::numeric_limits<double>::infinity();
+  // Every way out of the triangles holding `from` (a crossed edge into a triangle that does
+  // not hold it) is a direction along the cut: usually two, one each way. Walk them all, each
+  // step advancing the one walked least far, and keep the first to reach `to`: the short way
+  // round, whatever the mesh's facets make the first step look like.
+  std::vector<Way> ways;
   for (std::uint32_t k : starts) {
     const Sides s = sides(k);
     if (!s.straddles()) continue;
-    const auto& t = mesh_.triangles[k];
     for (int e = 0; e < 3; ++e) {
       if (!s.crossed(e)) continue;
-      const double u = s.parameter(e);
-      const Vec3d x = placement_.apply_point(Vec3d(mesh_.positions[t[e]]) * (1 - u) +
-                                             Vec3d(mesh_.positions[t[(e + 1) % 3]]) * u);
-      const double forward = dot(x - from.point, ahead);
-      if (forward > best) {
-        best = forward;
-        current = k;
-        exit = e;
-        here = s;
-      }
+      const std::uint32_t across = adjacency_.neighbour(k, e);
+      if (across != kNone && std::find(starts.begin(), starts.end(), across) != starts.end())
+        continue;
+      Way w;
+      w.current = k;
+      w.exit = e;
+      w.here = s;
+      w.out.push_back(from);
+      ways.push_back(std::move(w));
     }
   }
-  if (current == kNone)
+  if (ways.empty())
     throw PathError("the cut plane " + where + " does not cross the mesh at the first point");
-
-  for (std::size_t steps = 1;; ++steps) {
-    if (steps > max_triangles)
-      throw PathError("the path " + where + " does not reach its end within " +
-                      std::to_string(max_triangles) + " triangles");
-    out.push_back(crossing(current, exit, here.parameter(exit), out.back().normal));
-    const std::uint32_t next = adjacency_.neighbour(current, exit);
-    if (next == kNone)
-      throw PathError("the path leaves the mesh " + where +
-                      ": a hole, the border of the mesh or an edge shared by more than two "
-                      "triangles lies between them");
-    const int entry = adjacency_.neighbour_edge(current, exit);
-    current = next;
-    if (is_end(current)) {
-      finish(out, current, to);
-      return out;
-    }
-    here = sides(current);
-    exit = -1;
-    for (int e = 0; e < 3; ++e)
-      if (e != entry && here.crossed(e)) exit = e;
-    if (exit < 0)  // cannot happen: the entry edge is crossed, so another one is
-      throw PathError("the path " + where + " lost the cut plane");
+  std::string failure;
+  for (;;) {
+    Way* next = nullptr;
+    for (Way& w : ways)
+      if (w.state != Way::failed && (!next || w.length < next->length)) next = &w;
+    if (!next)
+      throw PathError(failure.empty() ? "the path " + where + " lost the cut plane" : failure);
+    if (next->state == Way::arrived) return std::move(next->out);
+    step(*next, is_end, to, max_triangles, where);
+    if (next->state == Way::failed && failure.empty()) failure = next->error;
   }
+}
+
+void Walker::step(Way& w, const std::function<bool(std::uint32_t)>& is_end, const SurfaceHit& to,
+                  std::size_t max_triangles, const std::string& where) const {
+  const auto fail = [&](std::string message) {
+    w.state = Way::failed;
+    w.error = std::move(message);
+  };
+  if (++w.steps > max_triangles)
+    return fail("the path " + where + " does not reach its end within " +
+                std::to_string(max_triangles) + " triangles");
+  const SurfaceHit& previous = w.out.back();
+  w.out.push_back(crossing(w.current, w.exit, w.here.parameter(w.exit), previous.normal));
+  w.length += length(w.out.back().point - w.out[w.out.size() - 2].point);
+  const std::uint32_t next = adjacency_.neighbour(w.current, w.exit);
+  if (next == kNone)
+    return fail("the path leaves the mesh " + where +
+                ": a hole, the border of the mesh or an edge shared by more than two "
+                "triangles lies between them");
+  const int entry = adjacency_.neighbour_edge(w.current, w.exit);
+  w.current = next;
+  if (is_end(w.current)) {
+    const std::size_t before = w.out.size();
+    finish(w.out, w.current, to);
+    for (std::size_t k = before; k < w.out.size(); ++k)
+      w.length += length(w.out[k].point - w.out[k - 1].point);
+    w.state = Way::arrived;
+    return;
+  }
+  w.here = sides(w.current);
+  w.exit = -1;
+  for (int e = 0; e < 3; ++e)
+    if (e != entry && w.here.crossed(e)) w.exit = e;
+  if (w.exit < 0)  // cannot happen: the entry edge is crossed, so another one is
+    fail("the path " + where + " lost the cut plane");
 }
 
 void Walker::finish(std::vector<SurfaceHit>& out, std::uint32_t last, const SurfaceHit& to) const {

@@ -87,7 +87,9 @@ bool in_triangle(const Scene& scene, int surface, std::int64_t k, const Vec3d& p
   for (std::size_t k = 0; k + 1 < points.size(); ++k) {
     const SurfaceHit& a = points[k];
     const SurfaceHit& b = points[k + 1];
-    if (!in_triangle(scene, b.surface, b.triangle, a.point, 1e-9))
+    // The walk may leave its first point from a triangle across the edge (or around the
+    // vertex) it lies within 1e-9 (barycentric) of.
+    if (!in_triangle(scene, b.surface, b.triangle, a.point, k == 0 ? 1e-8 : 1e-9))
       return ::testing::AssertionFailure()
              << "point " << k << " is not in the triangle " << b.triangle << " of point " << k + 1;
     if (k == 0 || k + 2 == points.size() || a.triangle == b.triangle) continue;
@@ -263,8 +265,7 @@ TEST(SurfacePathTest, WalkOnSphereFollowsGreatCircle) {
 /// vertex.
 int check_snapped_walks(int rings, int segments, unsigned seed, int pairs) {
   Scene scene;
-  const int s =
-      scene.add_mesh(std::make_shared<TriangleMesh>(testing::uv_sphere(rings, segments)));
+  const int s = scene.add_mesh(std::make_shared<TriangleMesh>(testing::uv_sphere(rings, segments)));
   const TriangleMesh& m = scene.mesh(s);
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1, 1), frac(0, 1);
@@ -290,19 +291,46 @@ int check_snapped_walks(int rings, int segments, unsigned seed, int pairs) {
   const auto on_boundary = [](const SurfaceHit& h) {
     return std::min({h.b1, h.b2, 1 - h.b1 - h.b2}) <= 1e-9;
   };
+  const auto fmt = [](double x) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.3g", x);
+    return std::string(text);
+  };
   int boundary = 0;
+  // A point over the meridian of segment `s` (vertex, edge midpoint or elsewhere on an edge).
+  const auto meridian = [&](int seg, int kind) {
+    const double theta =
+        std::numbers::pi *
+        (kind == 0 ? std::round(frac(rng) * rings)
+                   : (std::floor(frac(rng) * rings) + (kind == 1 ? 0.5 : frac(rng)))) /
+        rings;
+    const double phi = 2 * std::numbers::pi * seg / segments;
+    const Vec3d p{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+                  std::cos(theta)};
+    return p;
+  };
   for (int k = 0; k < pairs; ++k) {
-    const Vec3d pa = exact(k % 4), pb = exact((k / 4) % 4);
+    Vec3d pa = exact(k % 4), pb = exact((k / 4) % 4);
+    if (k % 5 == 4) {  // both on one meridian: the walk runs along its edges
+      const int seg = static_cast<int>(frac(rng) * segments) % segments;
+      pa = meridian(seg, k % 3);
+      pb = meridian(seg, (k / 3) % 3);
+    }
     const double arc = std::acos(std::clamp(dot(pa, pb), -1.0, 1.0));
     if (arc > 0.95 * std::numbers::pi || arc < 1e-6) continue;
-    const SurfaceHit a = scene.snap(pa)->hit, b = scene.snap(pb)->hit;
+    // Snapped normals face the query point: one on the mesh (a vertex) gets either side.
+    const auto snapped = [&](const Vec3d& p) {
+      SurfaceHit h = scene.snap(p)->hit;
+      if (dot(h.normal, h.point) < 0) h.normal = -h.normal;
+      return h;
+    };
+    const SurfaceHit a = snapped(pa), b = snapped(pb);
     boundary += on_boundary(a);
     const Vec3d n = cross(b.point - a.point, a.normal + b.normal);
     if (!(length(n) > 1e-9)) continue;
-    SCOPED_TRACE("pair " + std::to_string(k) + ": triangles " + std::to_string(a.triangle) +
-                 " (" + std::to_string(a.b1) + ", " + std::to_string(a.b2) + ") and " +
-                 std::to_string(b.triangle) + " (" + std::to_string(b.b1) + ", " +
-                 std::to_string(b.b2) + ")");
+    SCOPED_TRACE("pair " + std::to_string(k) + ": triangles " + std::to_string(a.triangle) + " (" +
+                 fmt(a.b1) + ", " + fmt(a.b2) + ") and " + std::to_string(b.triangle) + " (" +
+                 fmt(b.b1) + ", " + fmt(b.b2) + ")");
     std::vector<SurfaceHit> path;
     try {
       path = walk_between(scene, a, b, a.point, n, 20000);
@@ -313,9 +341,15 @@ int check_snapped_walks(int rings, int segments, unsigned seed, int pairs) {
     EXPECT_EQ(path.front(), a);
     EXPECT_EQ(path.back(), b);
     EXPECT_TRUE(consecutive_share_triangles(scene, path));
-    // Chords are a little inside the sphere, and the plane is not quite through the centre.
+    // The short way along the circle where the plane meets the unit sphere (the plane is not
+    // quite through the centre; chords are a little inside the sphere).
+    const Vec3d centre = normalize(n) * dot(normalize(n), a.point);
+    const double radius = std::sqrt(1 - dot(centre, centre));
+    const double turn = std::acos(
+        std::clamp(dot(normalize(a.point - centre), normalize(b.point - centre)), -1.0, 1.0));
+    if (turn > 0.9 * std::numbers::pi) continue;
     const double len = polyline_length(path);
-    EXPECT_LT(len, arc * 1.03 + 1e-9) << "the long way round?";
+    EXPECT_LT(len, radius * turn * 1.03 + 0.01) << "the long way round?";
     EXPECT_GT(len, arc * 0.95 - 2.0 / rings);
   }
   return boundary;
@@ -325,6 +359,8 @@ TEST(SurfacePathTest, WalksBetweenSnappedPointsAreShort) {
   EXPECT_GT(check_snapped_walks(24, 48, 1, 1200), 100);
   EXPECT_GT(check_snapped_walks(60, 120, 2, 800), 100);
   EXPECT_GT(check_snapped_walks(7, 11, 3, 800), 100);
+  EXPECT_GT(check_snapped_walks(5, 8, 4, 800), 100);
+  EXPECT_GT(check_snapped_walks(100, 200, 5, 1500), 100);
 }
 
 TEST(SurfacePathTest, WalkAcrossHoleThrows) {

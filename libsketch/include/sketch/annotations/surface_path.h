@@ -45,9 +45,11 @@ struct PathError : std::runtime_error {
 /// points): the section of the surface swept by the rays between two pen samples, or the
 /// straight cut used to join imported points. Returns from, the edge crossings in order, then
 /// to; when the walk reaches `to` in a triangle other than its own (`to` lies on an edge or a
-/// vertex of that one too), `to` bound to that triangle comes first. The walk leaves from's
-/// triangle (or, when `from` lies on an edge or vertex, one of the triangles around it) the way
-/// that heads towards `to`, then follows the cut. Same triangle: {from, to}. Uses
+/// vertex of that one too), `to` bound to that triangle comes first. A point within 1e-9
+/// (barycentric) of an edge or vertex lies on it, and the walk may leave `from` from any
+/// triangle around it. The walk follows the cut both ways from `from`, always extending the one
+/// walked less far, and returns the first to reach `to`: the short way round (max_triangles
+/// bounds each way). Same triangle: {from, to}. Uses
 /// scene.adjacency(). Throws PathError when a point is not on a mesh, the points are on
 /// different meshes, the plane is degenerate or misses `from`, the walk leaves the mesh (a
 /// border, a hole, a non-manifold edge), or it does not reach `to` within `max_triangles`
