@@ -84,8 +84,10 @@ void BM_RegionArea(benchmark::State& state) {
   double area = 0;
   for (auto _ : state) {
     const Region r = cut_region(s.scene, d.paths[0], {}, detail);
+    // DoNotOptimize on the local itself leaves garbage in it with GCC 12 (Google Benchmark
+    // 1.7, its issue 903): hand it the result, then copy.
+    benchmark::DoNotOptimize(r.area);
     area = r.area;
-    benchmark::DoNotOptimize(area);
   }
   state.SetLabel(std::string(state.range(0) ? "with cut mesh" : "area only") + ", path of " +
                  std::to_string(d.paths[0].points.size()) + " points, area " +

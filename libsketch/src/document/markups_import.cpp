@@ -55,7 +55,7 @@ std::string units_of(const Json& j, const std::string& place) {
   if (j.is_string()) return string(j, place, 64);
   if (!j.is_array()) fail(place, "expected a unit or a coded unit [code, \"UCUM\", meaning]");
   array(j, place, 3, 3);
-  const std::string code = string(j[0], at(place, 0), 64);
+  std::string code = string(j[0], at(place, 0), 64);
   if (string(j[1], at(place, 1), 64) != "UCUM")
     fail(at(place, 1), "only UCUM coded units are supported");
   string(j[2], at(place, 2), kMaxText);
@@ -112,7 +112,7 @@ void read_extension(const Json& ext, const std::string& place, const SlicerType&
       const std::string& key = it.key();
       if (key.empty() || key.size() > 9 || key.find_first_not_of("0123456789") != std::string::npos)
         fail(hp, "\"" + key + "\" is not a surface number");
-      a.mesh_hashes[std::stoi(key)] = string(it.value(), hp + "." + key, kMaxText);
+      a.mesh_hashes[std::stoi(key)] = string(it.value(), dot(hp, key.c_str()), kMaxText);
     }
   }
   const Json* attachments = optional_member(ext, "attachments");
