@@ -70,6 +70,7 @@ target_sources(sketch PRIVATE
   src/annotations/annotation.cpp
   src/annotations/measurements.cpp
   src/annotations/region.cpp
+  src/annotations/region_cache.cpp
   src/annotations/region_split.cpp
   src/annotations/region_export.cpp
   src/annotations/surface_path.cpp

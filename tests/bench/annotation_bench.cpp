@@ -115,9 +115,13 @@ void BM_Measure1000(benchmark::State& state) {
     doc.markups.push_back(m);
   }
   number_annotations(doc);
+  // Arg 1: regions cached (as the app's table keeps them between refreshes), warmed first.
+  RegionCache cache;
+  RegionCache* use = state.range(0) ? &cache : nullptr;
+  if (use) (void)measure_document(doc, &s.scene, use);
   std::size_t areas = 0;
   for (auto _ : state) {
-    const auto rows = measure_document(doc, &s.scene);
+    const auto rows = measure_document(doc, &s.scene, use);
     areas = 0;
     for (const Measurement& r : rows)
       areas += r.area.has_value();
@@ -125,7 +129,7 @@ void BM_Measure1000(benchmark::State& state) {
   }
   state.counters["areas"] = static_cast<double>(areas);
 }
-BENCHMARK(BM_Measure1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Measure1000)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace sketch

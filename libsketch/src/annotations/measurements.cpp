@@ -24,7 +24,7 @@ double angle_at(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
 }
 
 /// Area and perimeter of a closed path on a mesh, into the row (a note when there is none).
-void measure_region(const Scene* scene, const SurfacePath& path,
+void measure_region(const Scene* scene, RegionCache* cache, const SurfacePath& path,
                     const std::optional<RegionSide>& side, Measurement& row) {
   row.perimeter = path.length();
   if (!scene) {
@@ -38,23 +38,25 @@ void measure_region(const Scene* scene, const SurfacePath& path,
     return;
   }
   try {
-    row.area = cut_region(*scene, path, side.value_or(RegionSide{}), RegionDetail::area_only).area;
+    const RegionSide chosen = side.value_or(RegionSide{});
+    row.area = cache ? cache->area(*scene, path, chosen)
+                     : cut_region(*scene, path, chosen, RegionDetail::area_only).area;
   } catch (const RegionError& e) {
     row.note = e.what();
   }
 }
 
-void measure_curve(const Scene* scene, const SurfacePath& path,
+void measure_curve(const Scene* scene, RegionCache* cache, const SurfacePath& path,
                    const std::optional<RegionSide>& side, Measurement& row) {
   row.kind = path.closed ? "closed" : "curve";
   row.length = path.length();
   row.point_count = path.points.size();
   if (!path.points.empty())
     row.chord = distance(path.points.front().point, path.points.back().point);
-  if (path.closed) measure_region(scene, path, side, row);
+  if (path.closed) measure_region(scene, cache, path, side, row);
 }
 
-Measurement stroke_row(const DrawnStroke& s, const Scene* scene) {
+Measurement stroke_row(const DrawnStroke& s, const Scene* scene, RegionCache* cache) {
   Measurement row;
   row.id = s.info.id;
   row.label = s.info.label;
@@ -78,7 +80,7 @@ Measurement stroke_row(const DrawnStroke& s, const Scene* scene) {
     }
   }
   if (paths.size() == 1 && !paths[0].points.empty()) {
-    measure_curve(scene, paths[0], s.region, row);
+    measure_curve(scene, cache, paths[0], s.region, row);
     return row;
   }
   // Several pieces (or none traced): the length of every piece, the chord end to end.
@@ -133,16 +135,17 @@ void write_number(std::ostream& out, const std::optional<double>& v) {
 
 }  // namespace
 
-std::vector<Measurement> measure_document(const Document& document, const Scene* scene) {
+std::vector<Measurement> measure_document(const Document& document, const Scene* scene,
+                                          RegionCache* cache) {
   std::vector<Measurement> rows;
   for (const DrawnStroke& s : document.strokes)
-    rows.push_back(stroke_row(s, scene));
+    rows.push_back(stroke_row(s, scene, cache));
   for (const SurfaceCurve& c : document.curves) {
     Measurement row;
     row.id = c.info.id;
     row.label = c.info.label;
     row.category = c.info.category;
-    measure_curve(scene, c.path, c.region, row);
+    measure_curve(scene, cache, c.path, c.region, row);
     rows.push_back(std::move(row));
   }
   for (const Markup& m : document.markups)

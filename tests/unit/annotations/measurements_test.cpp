@@ -116,6 +116,41 @@ TEST(Measurements, ClosedCurveOnAMeshHasItsEnclosedArea) {
   EXPECT_NE(without.note.find("needs the mesh"), std::string::npos);
 }
 
+/// The cache cuts a region once, and again only when what it depends on changes.
+TEST(Measurements, RegionCacheCutsOnceAndAgainWhenTheMeshMoves) {
+  Document d;
+  d.meshes.push_back({"grid.off", AffineTransform::identity(), "", nullptr});
+  Scene scene = make_scene(d, {testing::grid_mesh(20, 1)});
+  SurfaceCurve c;
+  const Vec3d corners[3] = {{-0.43, -0.21, 0}, {0.37, -0.21, 0}, {0.37, 0.29, 0}};
+  for (int k = 0; k < 3; ++k) {
+    const auto a = scene.snap(corners[k]), b = scene.snap(corners[(k + 1) % 3]);
+    const auto walk = walk_between(scene, a->hit, b->hit, a->hit.point,
+                                   cross(b->hit.point - a->hit.point, {0, 0, 1}));
+    c.path.points.insert(c.path.points.end(), walk.begin(), walk.end() - 1);
+  }
+  c.path.closed = true;
+  RegionCache cache;
+  const double area = cache.area(scene, c.path, {});
+  EXPECT_NEAR(area, 0.5 * 0.8 * 0.5, 1e-12);
+  EXPECT_EQ(cache.area(scene, c.path, {}), area);
+  EXPECT_EQ(cache.size(), 1u);
+  // Moved and scaled by 2: a new region, four times the area.
+  scene.set_transform(0, AffineTransform::scaling(2));
+  EXPECT_NEAR(cache.area(scene, c.path, {}), 4 * area, 1e-12);
+  EXPECT_EQ(cache.size(), 2u);
+  // A path that is not closed: the error, cut once and given again.
+  SurfaceCurve open = c;
+  open.path.closed = false;
+  EXPECT_THROW(cache.area(scene, open.path, {}), RegionError);
+  EXPECT_THROW(cache.area(scene, open.path, {}), RegionError);
+  EXPECT_EQ(cache.size(), 3u);
+  // measure_document with the cache gives what it gives without.
+  d.curves.push_back(c);
+  number_annotations(d);
+  EXPECT_EQ(*measure_document(d, &scene, &cache)[0].area, *measure_document(d, &scene)[0].area);
+}
+
 /// A version-1 document stores no bound polyline: measuring with the mesh traces it, and its
 /// length along the sphere is close to the smooth curve's.
 TEST(Measurements, Version1StrokesAreTracedOnTheMesh) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "sketch/annotations/region_cache.h"
 #include "sketch/document/document.h"
 
 namespace sketch {
@@ -36,8 +37,10 @@ struct Measurement {
 /// Measures every annotation, in id order. With a scene (the document's meshes and planes,
 /// as make_scene() builds it), closed curves on meshes get their region's area, and strokes
 /// whose bound polylines are not stored (version-1 documents) get them traced first. Without
-/// a scene, areas stay empty with a note.
-std::vector<Measurement> measure_document(const Document& document, const Scene* scene = nullptr);
+/// a scene, areas stay empty with a note. With a cache, regions cut before (same mesh, placement,
+/// path and side) are not cut again.
+std::vector<Measurement> measure_document(const Document& document, const Scene* scene = nullptr,
+                                          RegionCache* cache = nullptr);
 
 /// CSV with the header id,kind,label,category,length,surface_length,chord,area,perimeter,angle,
 /// points. Numbers with 17 significant digits; `points` holds a markup's positions as
