@@ -35,7 +35,8 @@ std::uint64_t key_of(const Scene& scene, const SurfacePath& path, const RegionSi
   const int surface = path.points.empty() ? -1 : path.points[0].surface;
   k.add(surface);
   if (surface >= 0 && surface < scene.surface_count() && scene.kind(surface) == SurfaceKind::mesh) {
-    k.add(&scene.mesh(surface));  // the mesh itself: another mesh, another region
+    // The mesh itself (its address): another mesh, another region.
+    k.add(reinterpret_cast<std::uintptr_t>(&scene.mesh(surface)));
     for (double v : scene.placement(surface).m)
       k.add(v);
   }
