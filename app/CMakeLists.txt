@@ -57,12 +57,15 @@ add_library(sketch_gui STATIC
   gui/document_files.cpp
   gui/live_preview.cpp
   gui/main_window.cpp
+  gui/markup_actors.cpp
+  gui/measurements_panel.cpp
   gui/plane_gizmo.cpp
   gui/plane_panel.cpp
   gui/pressure_curve_dialog.cpp
   gui/recovery_document_lock.cpp
   gui/recovery_files.cpp
   gui/recovery_prompt.cpp
+  gui/region_actors.cpp
   gui/replay.cpp
   gui/scan_jobs.cpp
   gui/scan_loading.cpp

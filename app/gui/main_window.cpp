@@ -20,9 +20,12 @@
 
 #include "document_commands.h"
 #include "document_files.h"
+#include "markup_actors.h"
+#include "measurements_panel.h"
 #include "plane_gizmo.h"
 #include "plane_panel.h"
 #include "pressure_curve_dialog.h"
+#include "region_actors.h"
 #include "scan_jobs.h"
 #include "session.h"
 #include "sketch/strokes/curve.h"
@@ -50,6 +53,9 @@ MainWindow::MainWindow()
       this);
   addDockWidget(Qt::RightDockWidgetArea, strokes_panel_);
   addDockWidget(Qt::RightDockWidgetArea, plane_panel_);
+  auto* measurements = new MeasurementsPanel(*session_, this);
+  addDockWidget(Qt::BottomDockWidgetArea, measurements);
+  measurements->hide();  // View › Measurements; the view keeps its size until then
   // The view is what matters: panels stay narrow.
   strokes_panel_->setMaximumWidth(340);
   plane_panel_->setMaximumWidth(340);
@@ -103,6 +109,11 @@ MainWindow::MainWindow()
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(plane_panel_, &PlanePanel::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  connect(measurements, &MeasurementsPanel::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  connect(new RegionActors(*session_, *view_, this), &RegionActors::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  new MarkupActors(*session_, *view_, this);
   tablet_input_->restore_settings();
   QString curve_error;
   view_->set_pressure_curve(saved_pressure_curve(&curve_error));
@@ -193,6 +204,7 @@ void MainWindow::build_menus() {
           [this](bool on) { set_stroke_style(on ? StrokeStyle::ribbon : StrokeStyle::tube); });
   view->addAction(strokes_panel_->toggleViewAction());
   view->addAction(plane_panel_->toggleViewAction());
+  view->addAction(findChild<MeasurementsPanel*>()->toggleViewAction());
 }
 
 void MainWindow::build_toolbar() {

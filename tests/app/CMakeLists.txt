@@ -50,3 +50,10 @@ sketch_app_test(sketch_recovery_tests app_recovery SOURCES recovery_test.cpp
 # Annotating: closing a drawn loop into a region, undo and redo of it.
 sketch_app_test(sketch_annotation_app_tests app_annotation SOURCES annotation_app_test.cpp
   LIBRARY sketch_gui)
+
+# Annotations shown: regions filled on the mesh, markups, the Measurements panel, the README's
+# annotated-scan picture (SKETCH3D_UPDATE_SCREENSHOTS=1 writes it into docs/images).
+sketch_app_test(sketch_measurements_app_tests app_measurements SOURCES measurements_app_test.cpp
+  LIBRARY sketch_gui DEFINITIONS SKETCH_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual"
+  SKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SKETCH_SAMPLE_SCAN="${PROJECT_SOURCE_DIR}/resources/sample/dragon.ply")
