@@ -276,8 +276,8 @@ TEST(CliProject, DocumentThenFitThenExportEveryFormat) {
       ASSERT_EQ(points.size(), path.size());
       for (std::size_t i = 0; i < path.size(); ++i) {
         const auto& p = points[i]["position"];
-        EXPECT_TRUE(same_point({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()},
-                               path[i].point))
+        EXPECT_TRUE(
+            same_point({p[0].get<double>(), p[1].get<double>(), p[2].get<double>()}, path[i].point))
             << k << " " << i;
       }
     }
