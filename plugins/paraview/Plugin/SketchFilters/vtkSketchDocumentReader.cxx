@@ -134,10 +134,10 @@ int vtkSketchDocumentReader::RequestData(vtkInformation*, vtkInformationVector**
     builder.add(pieces, static_cast<int>(k));
     for (const auto& piece : pieces) {
       if (piece.empty()) continue;
-      cell_label->InsertNextValue(s.label);
+      cell_label->InsertNextValue(s.info.label);
       cell_color->InsertNextTuple3(s.color.r, s.color.g, s.color.b);
     }
-    labels->InsertNextValue(s.label);
+    labels->InsertNextValue(s.info.label);
     colors->InsertNextTuple3(s.color.r, s.color.g, s.color.b);
     lengths->InsertNextValue(s.length());
   }
