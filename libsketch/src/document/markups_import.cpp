@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "document_parts.h"
 #include "import_stage.h"
 #include "interop_support.h"
 #include "json_reading.h"
@@ -38,16 +39,6 @@ constexpr SlicerType kTypes[] = {
 std::string text(const Json& j, const char* key, const std::string& place) {
   const Json* v = optional_member(j, key);
   return v ? string(*v, dot(place, key), kMaxText) : std::string();
-}
-
-Color color_of(const Json& j, const std::string& place) {
-  array(j, place, 3, 3);
-  double rgb[3];
-  for (std::size_t i = 0; i < 3; ++i) {
-    rgb[i] = number(j[i], at(place, i));
-    if (rgb[i] < 0 || rgb[i] > 1) fail(at(place, i), "colour components are 0..1");
-  }
-  return {rgb[0], rgb[1], rgb[2]};
 }
 
 /// "mm" from "mm" or from a coded entry ["mm", "UCUM", "millimeter"].
@@ -204,7 +195,7 @@ struct Reader {
     a.closed = type->closed;
     a.info.label = name;
     if (const Json* d = optional_member(m, "display"); d && optional_member(*d, "color"))
-      a.color = color_of((*d)["color"], dot(dot(place, "display"), "color"));
+      a.color = document_parts::color_from((*d)["color"], dot(dot(place, "display"), "color"));
 
     const std::string cpp = dot(place, "controlPoints");
     const Json* cps = optional_member(m, "controlPoints");
@@ -274,7 +265,7 @@ struct Reader {
       Category category;
       category.name = string(member(c, "name", p), dot(p, "name"), kMaxText);
       if (const Json* col = optional_member(c, "color"))
-        category.color = color_of(*col, dot(p, "color"));
+        category.color = document_parts::color_from(*col, dot(p, "color"));
       category.description = text(c, "description", p);
       out.categories.push_back(std::move(category));
     }
