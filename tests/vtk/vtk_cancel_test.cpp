@@ -3,6 +3,7 @@
 // sets AbortExecute, readers that check it stop early, and every cancelled load throws
 // Cancelled (never an error about the file, never a mesh).
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
@@ -10,6 +11,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <atomic>
+#include <cstdio>
 #include <string>
 
 #include "../unit/grid_mesh_files.h"
@@ -56,8 +58,14 @@ class VtkCancel : public ::testing::Test {
     stl->SetFileName(path("grid.stl").c_str());
     ASSERT_EQ(stl->Write(), 1);
   }
+  static void TearDownTestSuite() {
+    for (const char* name : {"grid.vtp", "grid.vtk", "grid.stl"})
+      std::remove(path(name).c_str());
+  }
+  /// ctest runs each test of this suite as its own process, two at a time: each process writes
+  /// its own files, or one would read what the other is rewriting.
   static std::string path(const std::string& name) {
-    return ::testing::TempDir() + "sketch_vtk_cancel_" + name;
+    return ::testing::TempDir() + "sketch_vtk_cancel_" + std::to_string(::getpid()) + "_" + name;
   }
   /// The polls of a whole load, and of one told to stop at its second poll (the first progress
   /// event: the first poll is load_mesh's own, before the reader starts).
