@@ -73,6 +73,7 @@ target_sources(sketch PRIVATE
   src/annotations/region_cache.cpp
   src/annotations/region_split.cpp
   src/annotations/region_export.cpp
+  src/annotations/region_sides.cpp
   src/annotations/surface_path.cpp
 )
 # document: the .sketch.json document, its atomic saves, and the exports.
