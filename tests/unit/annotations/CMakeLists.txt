@@ -7,6 +7,7 @@ add_executable(sketch_annotations_tests
   mesh_adjacency_test.cpp
   region_pipeline_test.cpp
   region_test.cpp
+  stroke_path_test.cpp
   surface_path_test.cpp
   ../strokes/schema_check.cpp
   ../strokes/strokes_test_support.cpp
