@@ -6,6 +6,7 @@ add_executable(sketch_annotations_tests
   measurements_test.cpp
   mesh_adjacency_test.cpp
   region_pipeline_test.cpp
+  region_surfaces_test.cpp
   region_test.cpp
   stroke_path_test.cpp
   surface_path_test.cpp
