@@ -61,39 +61,23 @@ Measurement stroke_row(const DrawnStroke& s, const Scene* scene, RegionCache* ca
   row.id = s.info.id;
   row.label = s.info.label;
   row.category = s.info.category;
-  // Version-1 documents store no bound polylines: trace them when the scene is at hand.
-  std::vector<SurfacePath> paths = s.paths;
-  if (paths.empty() && scene) {
-    for (const StrokePiece& piece : s.projection.pieces) {
-      try {
-        paths.push_back(trace_piece(*scene, s.projection, piece, s.stroke.camera));
-      } catch (const PathError&) {
-        paths.emplace_back();
-      }
-    }
-    if (s.closed && paths.size() == 1 && !paths[0].points.empty()) {
-      try {
-        close_path(*scene, paths[0]);
-      } catch (const PathError& e) {
-        row.note = e.what();
-      }
-    }
-  }
-  if (paths.size() == 1 && !paths[0].points.empty()) {
-    measure_curve(scene, cache, paths[0], s.region, row);
+  // Version-1 documents store no bound polylines: trace them, on a copy, when the scene is at
+  // hand.
+  std::optional<DrawnStroke> traced;
+  if (s.paths.empty() && scene) trace_surface_paths(traced.emplace(s), *scene);
+  const DrawnStroke& d = traced ? *traced : s;
+  if (d.paths.size() == 1 && !d.paths[0].points.empty()) {
+    measure_curve(scene, cache, d.paths[0], d.region, row);
     return row;
   }
   // Several pieces (or none traced): the length of every piece, the chord end to end.
-  DrawnStroke copy;
-  copy.paths = paths;
-  copy.projection = s.projection;
-  row.kind = s.closed ? "closed" : "curve";
-  row.length = paths.empty() ? s.length() : copy.surface_length();
-  for (const SurfacePath& p : paths)
+  row.kind = d.closed ? "closed" : "curve";
+  row.length = d.paths.empty() ? d.length() : d.surface_length();
+  for (const SurfacePath& p : d.paths)
     row.point_count += p.points.size();
-  if (!s.projection.pieces.empty()) {
-    const auto& first = s.projection.points[s.projection.pieces.front().first];
-    const auto& last = s.projection.points[s.projection.pieces.back().last];
+  if (!d.projection.pieces.empty()) {
+    const auto& first = d.projection.points[d.projection.pieces.front().first];
+    const auto& last = d.projection.points[d.projection.pieces.back().last];
     if (first && last) row.chord = distance(first->point, last->point);
   }
   return row;

@@ -81,6 +81,11 @@ void keep_closed(DrawnStroke& drawn, const Scene& scene) {
 
 }  // namespace
 
+void trace_surface_paths(DrawnStroke& drawn, const Scene& scene) {
+  trace_paths(drawn, scene);
+  keep_closed(drawn, scene);
+}
+
 DrawnStroke draw_stroke(const Scene& scene, Stroke stroke) {
   DrawnStroke drawn;
   drawn.stroke = std::move(stroke);
@@ -107,8 +112,7 @@ void refit(DrawnStroke& drawn) {
 
 void reproject(DrawnStroke& drawn, const Scene& scene) {
   drawn.projection = project_stroke(scene, drawn.stroke);
-  trace_paths(drawn, scene);
-  keep_closed(drawn, scene);
+  trace_surface_paths(drawn, scene);
   refit(drawn);
 }
 
@@ -145,8 +149,7 @@ std::size_t follow_surfaces(DrawnStroke& drawn, const Scene& scene) {
       }
     }
   } else {
-    trace_paths(drawn, scene);
-    keep_closed(drawn, scene);
+    trace_surface_paths(drawn, scene);
   }
   refit(drawn);
   return moved;

@@ -58,6 +58,12 @@ struct DrawnStroke {
 /// end back to its start ends the curve. When the closing walk fails, the stroke stays open.
 DrawnStroke draw_stroke(const Scene& scene, Stroke stroke);
 
+/// Traces the stroke's bound polylines again from its points (one per piece; a piece whose
+/// walk fails gets an empty path) and walks a closed stroke's closing join. draw_stroke,
+/// reproject and follow_surfaces do this; measuring a version-1 stroke, which stores none,
+/// does it on a copy.
+void trace_surface_paths(DrawnStroke& drawn, const Scene& scene);
+
 /// Fits again from the retained points (no scene needed), with the stroke's settings; a closed
 /// stroke gets its closing segment again. The paths are kept.
 void refit(DrawnStroke& drawn);
