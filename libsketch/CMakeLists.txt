@@ -75,6 +75,7 @@ target_sources(sketch PRIVATE
   src/annotations/region_export.cpp
   src/annotations/region_sides.cpp
   src/annotations/surface_path.cpp
+  src/annotations/surface_path_walk.cpp
 )
 # document: the .sketch.json document, its atomic saves, and the exports.
 target_sources(sketch PRIVATE

@@ -9,6 +9,8 @@ add_executable(sketch_annotations_tests
   region_surfaces_test.cpp
   region_test.cpp
   stroke_path_test.cpp
+  surface_path_dragon_test.cpp
+  surface_path_sweep_test.cpp
   surface_path_test.cpp
   ../strokes/schema_check.cpp
   ../strokes/strokes_test_support.cpp
@@ -18,5 +20,6 @@ target_link_libraries(sketch_annotations_tests PRIVATE sketch::sketch nlohmann_j
   GTest::gtest_main)
 target_compile_definitions(sketch_annotations_tests PRIVATE
   SKETCH_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
+  SKETCH_SAMPLE_DIR="${CMAKE_SOURCE_DIR}/resources/sample"
   SKETCH_SCHEMA="${CMAKE_SOURCE_DIR}/docs/sketch.schema.json")
 gtest_discover_tests(sketch_annotations_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

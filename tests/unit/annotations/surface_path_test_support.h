@@ -96,12 +96,24 @@ inline ::testing::AssertionResult consecutive_share_triangles(
       return ::testing::AssertionFailure()
              << "point " << k << " is not in the triangle " << b.triangle << " of point " << k + 1;
     if (k == 0 || k + 2 == points.size() || a.triangle == b.triangle) continue;
-    // A crossing on a vertex lies on two edges.
+    // A crossing on a vertex lies on two edges. Across an edge of three or more triangles
+    // (no neighbour in the adjacency), the next triangle is one of the others on that edge.
     const std::array<bool, 3> on{a.b2 == 0, 1 - a.b1 - a.b2 == 0, a.b1 == 0};
+    const auto& ta = scene.mesh(a.surface).triangles[static_cast<std::size_t>(a.triangle)];
+    const auto& tb = scene.mesh(b.surface).triangles[static_cast<std::size_t>(b.triangle)];
+    const auto has = [&](std::uint32_t v) {
+      return std::find(tb.begin(), tb.end(), v) != tb.end();
+    };
     bool across = false;
-    for (int e = 0; e < 3; ++e)
-      across = across || (on[e] && adj.neighbour(static_cast<std::size_t>(a.triangle), e) ==
-                                       static_cast<std::uint32_t>(b.triangle));
+    for (int e = 0; e < 3; ++e) {
+      const std::uint32_t n = adj.neighbour(static_cast<std::size_t>(a.triangle), e);
+      across = across || (on[e] && (n == static_cast<std::uint32_t>(b.triangle) ||
+                                    (n == kNo && has(ta[static_cast<std::size_t>(e)]) &&
+                                     has(ta[(static_cast<std::size_t>(e) + 1) % 3]))));
+    }
+    // A point inside a triangle may be followed by itself bound to a copy of that triangle
+    // (the same three vertices: a scan's doubled face).
+    across = across || (has(ta[0]) && has(ta[1]) && has(ta[2]));
     if (!across)
       return ::testing::AssertionFailure()
              << "crossing " << k << " (triangle " << a.triangle
