@@ -52,9 +52,12 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   GUISupportQt RenderingOpenGL2 RenderingCore InteractionStyle InteractionWidgets FiltersCore
   FiltersModeling FiltersSources)
 add_library(sketch_gui STATIC
+  gui/annotation_commands.cpp
   gui/camera_controller.cpp
   gui/document_commands.cpp
   gui/document_files.cpp
+  gui/landmark_tool.cpp
+  gui/landmarks_panel.cpp
   gui/live_preview.cpp
   gui/main_window.cpp
   gui/markup_actors.cpp

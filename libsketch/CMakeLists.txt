@@ -68,6 +68,8 @@ target_sources(sketch PRIVATE
 # out of meshes, landmarks, lines and angles, and their measurements.
 target_sources(sketch PRIVATE
   src/annotations/annotation.cpp
+  src/annotations/landmark_template.cpp
+  src/annotations/markup_pointer.cpp
   src/annotations/measurements.cpp
   src/annotations/region.cpp
   src/annotations/region_cache.cpp

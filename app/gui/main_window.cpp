@@ -18,8 +18,11 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "annotation_commands.h"
 #include "document_commands.h"
 #include "document_files.h"
+#include "landmark_tool.h"
+#include "landmarks_panel.h"
 #include "markup_actors.h"
 #include "measurements_panel.h"
 #include "plane_gizmo.h"
@@ -28,6 +31,7 @@
 #include "region_actors.h"
 #include "scan_jobs.h"
 #include "session.h"
+#include "sketch/annotations/markup_pointer.h"
 #include "sketch/strokes/curve.h"
 #include "stroke_tool.h"
 #include "strokes_panel.h"
@@ -41,7 +45,8 @@ MainWindow::MainWindow()
       view_(new SketchView(this)),
       triangles_label_(new QLabel),
       stroke_label_(new QLabel),
-      cursor_label_(new QLabel) {
+      cursor_label_(new QLabel),
+      prompt_label_(new QLabel) {
   setCentralWidget(view_);
   actors_ = std::make_unique<SceneActors>(view_->renderer());
   jobs_ = new ScanJobs(statusBar());
@@ -51,8 +56,13 @@ MainWindow::MainWindow()
   plane_panel_ = new PlanePanel(
       *session_, [this] { return view_->camera(); }, [this] { return strokes_panel_->selected(); },
       this);
+  landmark_tool_ = new LandmarkTool(*session_, *view_, this);
+  landmarks_panel_ = new LandmarksPanel(*landmark_tool_, this);
   addDockWidget(Qt::RightDockWidgetArea, strokes_panel_);
   addDockWidget(Qt::RightDockWidgetArea, plane_panel_);
+  tabifyDockWidget(plane_panel_, landmarks_panel_);
+  plane_panel_->raise();
+  landmarks_panel_->setMaximumWidth(340);
   auto* measurements = new MeasurementsPanel(*session_, this);
   addDockWidget(Qt::BottomDockWidgetArea, measurements);
   measurements->hide();  // View › Measurements; the view keeps its size until then
@@ -83,6 +93,13 @@ MainWindow::MainWindow()
           [this](const PenSample& s) { stroke_tool_->add(s); });
   connect(view_, &SketchView::stroke_finished, this, [this] { stroke_tool_->finish(); });
   connect(view_, &SketchView::picked, this, &MainWindow::on_picked);
+  connect(view_, &SketchView::point_pressed, landmark_tool_, &LandmarkTool::press);
+  connect(view_, &SketchView::point_moved, landmark_tool_, &LandmarkTool::move);
+  connect(view_, &SketchView::point_released, landmark_tool_, &LandmarkTool::release);
+  connect(landmark_tool_, &LandmarkTool::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  connect(landmark_tool_, &LandmarkTool::template_changed, this,
+          [this] { prompt_label_->setText(landmark_tool_->prompt()); });
   connect(view_, &SketchView::hovered, this, &MainWindow::on_hovered);
   connect(view_, &SketchView::camera_moved, this, &MainWindow::on_camera_moved);
   connect(stroke_tool_.get(), &StrokeTool::stroke_added, this, [this](std::size_t i) {
@@ -168,6 +185,28 @@ void MainWindow::build_menus() {
           session_->undo_stack()->push(new DeleteStrokeCommand(*session_, *sel));
       },
       QKeySequence::Delete);
+  edit->addAction(
+      tr("C&lose curve"), this, [this] { close_selected(); }, QKeySequence(Qt::Key_C));
+  QMenu* unit = edit->addMenu(tr("Length &unit"));
+  auto* units = new QActionGroup(this);
+  const std::pair<QString, const char*> unit_names[] = {
+      {tr("millimetres (mm)"), "mm"}, {tr("micrometres (um)"), "um"},
+      {tr("centimetres (cm)"), "cm"}, {tr("metres (m)"), "m"},
+      {tr("inches (in)"), "in"},      {tr("no unit"), ""}};
+  for (const auto& [label, code] : unit_names) {
+    QAction* a = unit->addAction(label);
+    a->setCheckable(true);
+    a->setData(QString(code));
+    units->addAction(a);
+    connect(a, &QAction::triggered, this, [this, c = std::string(code)] {
+      if (session_->document().unit != c)
+        session_->undo_stack()->push(new UnitCommand(*session_, c));
+    });
+  }
+  connect(unit, &QMenu::aboutToShow, this, [this, units] {
+    for (QAction* a : units->actions())
+      a->setChecked(a->data().toString().toStdString() == session_->document().unit);
+  });
   edit->addAction(tr("Pressure &curve…"), this, [this] {
     PressureCurveDialog dialog(view_->pressure_curve(), this);
     if (dialog.exec() != QDialog::Accepted) return;
@@ -204,6 +243,7 @@ void MainWindow::build_menus() {
           [this](bool on) { set_stroke_style(on ? StrokeStyle::ribbon : StrokeStyle::tube); });
   view->addAction(strokes_panel_->toggleViewAction());
   view->addAction(plane_panel_->toggleViewAction());
+  view->addAction(landmarks_panel_->toggleViewAction());
   view->addAction(findChild<MeasurementsPanel*>()->toggleViewAction());
 }
 
@@ -211,11 +251,12 @@ void MainWindow::build_toolbar() {
   QToolBar* bar = addToolBar(tr("Tools"));
   bar->setObjectName("tools");
   modes_ = new QActionGroup(this);
-  const std::pair<QString, ToolMode> modes[] = {{tr("Draw"), ToolMode::draw},
-                                                {tr("Plane"), ToolMode::plane},
-                                                {tr("Select"), ToolMode::select},
-                                                {tr("Erase"), ToolMode::erase}};
-  const char* keys[] = {"D", "P", "S", "E"};
+  const std::pair<QString, ToolMode> modes[] = {
+      {tr("Draw"), ToolMode::draw},         {tr("Plane"), ToolMode::plane},
+      {tr("Select"), ToolMode::select},     {tr("Erase"), ToolMode::erase},
+      {tr("Landmark"), ToolMode::landmark}, {tr("Line"), ToolMode::line},
+      {tr("Angle"), ToolMode::angle}};
+  const char* keys[] = {"D", "P", "S", "E", "L", "M", "A"};
   int k = 0;
   for (const auto& [name, mode] : modes) {
     QAction* a = bar->addAction(name, this, [this, m = mode] { set_mode(m); });
@@ -249,13 +290,19 @@ void MainWindow::build_toolbar() {
 }
 
 void MainWindow::build_status_bar() {
+  statusBar()->addPermanentWidget(prompt_label_);
   statusBar()->addPermanentWidget(cursor_label_);
   statusBar()->addPermanentWidget(stroke_label_);
   statusBar()->addPermanentWidget(triangles_label_);
 }
 
 void MainWindow::set_mode(ToolMode mode) {
+  if (mode != view_->mode()) landmark_tool_->cancel();
   view_->set_mode(mode);
+  if (mode == ToolMode::landmark) {
+    landmarks_panel_->show();
+    landmarks_panel_->raise();
+  }
   for (QAction* a : modes_->actions())
     if (a->data().toInt() == static_cast<int>(mode)) a->setChecked(true);
   on_planes_changed();
@@ -339,6 +386,7 @@ void MainWindow::on_strokes_changed() {
   const auto& strokes = session_->document().strokes;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     const DrawnStroke& s = strokes[i];
+    if (!session_->document().shown(s.info)) continue;  // its category is hidden
     for (const auto& piece : evaluate_curve_geometry(s.curve, s.width, 8)) {
       DisplayCurve c;
       for (const CurvePoint& p : piece) {
@@ -359,12 +407,56 @@ void MainWindow::on_picked(double x, double y, ToolMode mode) {
   const Camera cam = view_->camera();
   const auto stroke = session_->stroke_at(cam, x, y, 8.0);
   if (mode == ToolMode::erase) {
-    if (stroke) session_->undo_stack()->push(new DeleteStrokeCommand(*session_, *stroke));
+    if (erase_point(x, y)) return;
+    if (!stroke || !session_->document().shown(session_->document().strokes[*stroke].info)) return;
+    if (session_->document().locked(session_->document().strokes[*stroke].info)) {
+      statusBar()->showMessage(tr("That stroke's category is locked"), 4000);
+      return;
+    }
+    session_->undo_stack()->push(new DeleteStrokeCommand(*session_, *stroke));
     return;
   }
   strokes_panel_->select(stroke);
   plane_panel_->set_picked(session_->scene().intersect(cam.ray(x, y)));
   on_strokes_changed();
+}
+
+bool MainWindow::erase_point(double x, double y) {
+  const Document& doc = session_->document();
+  const auto p = point_under_pointer(doc.markups, view_->camera(), x, y, 8.0,
+                                     [&](const Markup& m) { return doc.shown(m.info); });
+  if (!p) return false;
+  const Markup& m = doc.markups[p->markup];
+  if (doc.locked(m.info)) {
+    statusBar()->showMessage(tr("That markup's category is locked"), 4000);
+    return true;
+  }
+  if (m.info.id == landmark_tool_->active_template()) {
+    landmark_tool_->place_again(p->point);
+    return true;
+  }
+  const QString what = m.info.label.empty()
+                           ? tr("Delete %1").arg(markup_kind_name(m.kind))
+                           : tr("Delete \"%1\"").arg(QString::fromStdString(m.info.label));
+  session_->undo_stack()->push(new MarkupCommand(*session_, m.info.id, std::nullopt, what));
+  return true;
+}
+
+bool MainWindow::close_selected() {
+  const auto sel = strokes_panel_->selected();
+  if (!sel) {
+    statusBar()->showMessage(tr("Select a stroke to close"), 4000);
+    return false;
+  }
+  DrawnStroke s = session_->document().strokes[*sel];
+  try {
+    close_stroke(s, session_->scene());
+  } catch (const std::exception& e) {
+    statusBar()->showMessage(tr("Cannot close the stroke: %1").arg(e.what()), 6000);
+    return false;
+  }
+  session_->undo_stack()->push(new EditStrokeCommand(*session_, *sel, s, tr("Close")));
+  return true;
 }
 
 void MainWindow::on_camera_moved() {

@@ -24,6 +24,8 @@ class StrokesPanel;
 class PlanePanel;
 class PlaneGizmo;
 class TabletInput;
+class LandmarkTool;
+class LandmarksPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -38,6 +40,11 @@ class MainWindow : public QMainWindow {
   StrokeTool& stroke_tool() { return *stroke_tool_; }
   StrokesPanel& strokes_panel() { return *strokes_panel_; }
   PlanePanel& plane_panel() { return *plane_panel_; }
+  LandmarkTool& landmark_tool() { return *landmark_tool_; }
+  LandmarksPanel& landmarks_panel() { return *landmarks_panel_; }
+  /// Edit › Close curve: closes the selected stroke on the surface (undoable); false, with a
+  /// message saying why, when it cannot.
+  bool close_selected();
   /// Where pen input comes from (the Input menu): Qt tablet events, a raw HID tablet, replays.
   TabletInput& tablet_input() { return *tablet_input_; }
 
@@ -60,6 +67,9 @@ class MainWindow : public QMainWindow {
   void on_planes_changed();
   void on_strokes_changed();
   void on_picked(double x, double y, ToolMode mode);
+  /// The Erase tool on a markup point: a template's point loses its position, any other
+  /// markup goes. True when there was one.
+  bool erase_point(double x, double y);
   void on_hovered(double x, double y);
   /// Ribbons turn to face the new view direction.
   void on_camera_moved();
@@ -73,6 +83,8 @@ class MainWindow : public QMainWindow {
   std::unique_ptr<StrokeTool> stroke_tool_;
   StrokesPanel* strokes_panel_;
   PlanePanel* plane_panel_;
+  LandmarkTool* landmark_tool_;
+  LandmarksPanel* landmarks_panel_;
   std::unique_ptr<PlaneGizmo> gizmo_;
   TabletInput* tablet_input_;
   StrokeStyle style_ = StrokeStyle::tube;
@@ -81,6 +93,7 @@ class MainWindow : public QMainWindow {
   QLabel* triangles_label_;
   QLabel* stroke_label_;
   QLabel* cursor_label_;
+  QLabel* prompt_label_;
   bool first_frame_ = true;
 };
 

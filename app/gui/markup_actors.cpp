@@ -85,6 +85,7 @@ void MarkupActors::refresh() {
   const double size = bounds.empty() ? 1.0 : length(bounds.diagonal());
   const double radius = 0.008 * size;
   for (const Markup& m : doc.markups) {
+    if (!doc.shown(m.info)) continue;  // its category is hidden
     std::vector<Vec3d> placed;
     for (const ControlPoint& p : m.points)
       if (p.position) placed.push_back(p.position->point);

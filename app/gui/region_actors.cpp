@@ -72,11 +72,11 @@ Color region_color(const Document& document, const AnnotationInfo& info, const C
 std::vector<RegionSource> region_sources(const Document& document, const Scene& scene) {
   std::vector<RegionSource> out;
   for (const DrawnStroke& s : document.strokes)
-    if (s.closed && s.paths.size() == 1 && on_mesh(s.paths[0], scene))
+    if (s.closed && s.paths.size() == 1 && document.shown(s.info) && on_mesh(s.paths[0], scene))
       out.push_back({s.info.id, &s.paths[0], s.region.value_or(RegionSide{}),
                      region_color(document, s.info, s.color)});
   for (const SurfaceCurve& c : document.curves)
-    if (on_mesh(c.path, scene))
+    if (document.shown(c.info) && on_mesh(c.path, scene))
       out.push_back({c.info.id, &c.path, c.region.value_or(RegionSide{}),
                      region_color(document, c.info, c.color)});
   return out;

@@ -82,6 +82,58 @@ void Session::replace_stroke(std::size_t index, DrawnStroke stroke) {
   emit strokes_changed();
 }
 
+std::optional<std::size_t> Session::markup_index(int id) const {
+  const auto& markups = document_.markups;
+  for (std::size_t i = 0; i < markups.size(); ++i)
+    if (markups[i].info.id == id) return i;
+  return std::nullopt;
+}
+
+void Session::put_markup(int id, std::optional<Markup> markup) {
+  auto& markups = document_.markups;
+  const auto index = markup_index(id);
+  if (!markup) {
+    if (index) markups.erase(markups.begin() + static_cast<long>(*index));
+  } else if (index) {
+    markups[*index] = std::move(*markup);
+  } else {
+    const auto at = std::find_if(markups.begin(), markups.end(),
+                                 [&](const Markup& m) { return m.info.id > markup->info.id; });
+    markups.insert(at, std::move(*markup));
+  }
+  emit strokes_changed();
+}
+
+void Session::set_info(int id, const AnnotationInfo& info) {
+  auto put = [&](AnnotationInfo& target) {
+    if (target.id != id) return;
+    target = info;
+    target.id = id;
+  };
+  for (DrawnStroke& s : document_.strokes)
+    put(s.info);
+  for (SurfaceCurve& c : document_.curves)
+    put(c.info);
+  for (Markup& m : document_.markups)
+    put(m.info);
+  emit strokes_changed();
+}
+
+void Session::set_categories(std::vector<Category> categories) {
+  document_.categories = std::move(categories);
+  emit strokes_changed();
+}
+
+void Session::rename_category(const std::string& from, const std::string& to) {
+  sketch::rename_category(document_, from, to);
+  emit strokes_changed();
+}
+
+void Session::set_unit(std::string unit) {
+  document_.unit = std::move(unit);
+  emit strokes_changed();
+}
+
 void Session::set_planes(std::vector<DocumentPlane> planes) {
   document_.planes = std::move(planes);
   active_plane =

@@ -58,11 +58,23 @@ class Session : public QObject {
   /// The id the next new annotation gets (commands set it back on undo, so that undoing an
   /// addition gives back the document as it was).
   void set_next_id(int next_id) { document_.next_id = next_id; }
+  /// The markup with that id: its index in document().markups, or nullopt.
+  std::optional<std::size_t> markup_index(int id) const;
+  /// Replaces the markup with `markup`'s id, or adds it (in id order); nullopt removes the
+  /// markup `id`.
+  void put_markup(int id, std::optional<Markup> markup);
+  /// Replaces the label, category, description and tags of annotation `id` (of any kind).
+  void set_info(int id, const AnnotationInfo& info);
+  void set_categories(std::vector<Category> categories);
+  /// rename_category() of sketch/document/document.h (throws std::invalid_argument as it does).
+  void rename_category(const std::string& from, const std::string& to);
+  void set_unit(std::string unit);
   void set_planes(std::vector<DocumentPlane> planes);
   void add_scan(LoadedScan scan, DocumentMesh mesh);
   void remove_last_scan();
 
  signals:
+  /// Any annotation changed: strokes, curves, markups, categories or the unit.
   void strokes_changed();
   void planes_changed();
   void meshes_changed();

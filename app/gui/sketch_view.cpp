@@ -78,7 +78,9 @@ PenSample SketchView::to_display(double qt_x, double qt_y) const {
 void SketchView::set_mode(ToolMode mode) {
   if (stroke_active_) end_stroke();
   mode_ = mode;
-  setCursor(mode == ToolMode::draw ? Qt::CrossCursor : Qt::ArrowCursor);
+  const bool aims = mode == ToolMode::draw || mode == ToolMode::landmark ||
+                    mode == ToolMode::line || mode == ToolMode::angle;
+  setCursor(aims ? Qt::CrossCursor : Qt::ArrowCursor);
 }
 
 double SketchView::sample_time(const QInputEvent* event) const {
@@ -144,6 +146,10 @@ bool SketchView::start_press(PressAction action, const PenSample& s, ulong times
       drag_ = Drag::none;
       emit picked(s.x, s.y, ToolMode::select);
       break;
+    case PressAction::place_point:
+      drag_ = Drag::point;
+      emit point_pressed(s.x, s.y);
+      break;
     case PressAction::move_plane:
       drag_ = Drag::pass_to_vtk;
       return false;
@@ -199,6 +205,9 @@ bool SketchView::handle_mouse(QEvent* event) {
       case Drag::erase:
         emit picked(s.x, s.y, ToolMode::erase);
         break;
+      case Drag::point:
+        emit point_moved(s.x, s.y);
+        break;
       case Drag::pass_to_vtk:
         return false;
       case Drag::none:
@@ -210,6 +219,7 @@ bool SketchView::handle_mouse(QEvent* event) {
   // Release.
   const bool to_vtk = drag_ == Drag::pass_to_vtk;
   if (drag_ == Drag::draw) end_stroke();
+  if (drag_ == Drag::point) emit point_released();
   drag_ = Drag::none;
   return !to_vtk;
 }
@@ -234,11 +244,14 @@ bool SketchView::handle_tablet(QTabletEvent* t) {
         add_sample(s);
       } else if (drag_ == Drag::erase) {
         emit picked(s.x, s.y, ToolMode::erase);
+      } else if (drag_ == Drag::point) {
+        emit point_moved(s.x, s.y);
       }
       emit hovered(s.x, s.y);
       break;
     default:  // release: its pressure is 0, so it ends the stroke without adding a sample
       if (drag_ == Drag::draw) end_stroke();
+      if (drag_ == Drag::point) emit point_released();
       drag_ = Drag::none;
       tablet_down_ = false;
       break;

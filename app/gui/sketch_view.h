@@ -67,6 +67,11 @@ class SketchView : public QVTKOpenGLNativeWidget {
   void picked(double x, double y, sketch::gui::ToolMode mode);
   void hovered(double x, double y);
   void camera_moved();
+  /// The Landmark, Line and Angle tools: a press at display coordinates, the moves while it is
+  /// held, and its release (mouse and pen alike).
+  void point_pressed(double x, double y);
+  void point_moved(double x, double y);
+  void point_released();
 
  protected:
   bool event(QEvent* event) override;
@@ -90,7 +95,7 @@ class SketchView : public QVTKOpenGLNativeWidget {
   ToolMode mode_ = ToolMode::draw;
   tablet::PressureCurve pressure_curve_;
 
-  enum class Drag { none, rotate, pan, draw, erase, pass_to_vtk };
+  enum class Drag { none, rotate, pan, draw, erase, point, pass_to_vtk };
   Drag drag_ = Drag::none;
   QPointF last_pos_;
   bool stroke_active_ = false;

@@ -59,6 +59,7 @@ void TabletPen::begin(const TabletReport& r) {
     action_ = PressAction::none;  // a select is one pick: the moves that follow do nothing
     emit view_.picked(s.x, s.y, ToolMode::select);
   }
+  if (action_ == PressAction::place_point) emit view_.point_pressed(s.x, s.y);
 }
 
 void TabletPen::sample(const TabletReport& r) {
@@ -75,6 +76,9 @@ void TabletPen::sample(const TabletReport& r) {
     case PressAction::erase:
       emit view_.picked(s.x, s.y, ToolMode::erase);
       break;
+    case PressAction::place_point:
+      if (!first) emit view_.point_moved(s.x, s.y);
+      break;
     default:
       break;
   }
@@ -82,6 +86,7 @@ void TabletPen::sample(const TabletReport& r) {
 
 void TabletPen::end() {
   if (action_ == PressAction::draw) emit view_.stroke_finished();
+  if (action_ == PressAction::place_point) emit view_.point_released();
   action_ = PressAction::none;
 }
 

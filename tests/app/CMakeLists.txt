@@ -57,3 +57,8 @@ sketch_app_test(sketch_measurements_app_tests app_measurements SOURCES measureme
   LIBRARY sketch_gui DEFINITIONS SKETCH_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual"
   SKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKETCH_SAMPLE_SCAN="${PROJECT_SOURCE_DIR}/resources/sample/dragon.ply")
+
+# The Landmark, Line and Angle tools and the Close command: templates walked through with real
+# clicks and keys, dragging on the surface, erasing; undo and redo of every step.
+sketch_app_test(sketch_landmark_app_tests app_landmarks SOURCES landmark_app_test.cpp
+  LIBRARY sketch_gui)

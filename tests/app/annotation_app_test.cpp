@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "app_test_input.h"
 #include "app_test_support.h"
 #include "document_files.h"
 #include "main_window.h"
@@ -22,11 +23,7 @@ using namespace sketch::gui;
 
 namespace {
 
-void send_mouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button) {
-  const Qt::MouseButtons buttons = type == QEvent::MouseButtonRelease ? Qt::NoButton : button;
-  QMouseEvent e(type, pos, w->mapToGlobal(pos.toPoint()), button, buttons, Qt::NoModifier);
-  QApplication::sendEvent(w, &e);
-}
+using sketch::testing::send_mouse;
 
 /// Drags the left button around an ellipse centred in the view, stopping `gap` of the way
 /// short of a full turn.

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "app_test_input.h"
 #include "app_test_support.h"
 #include "document_files.h"
 #include "image_compare.h"
@@ -51,11 +52,7 @@ QPointF at(SketchView& v, double fx, double fy) {
   return {fx * v.width(), fy * v.height()};
 }
 
-void send_mouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button) {
-  const Qt::MouseButtons buttons = type == QEvent::MouseButtonRelease ? Qt::NoButton : button;
-  QMouseEvent e(type, pos, w->mapToGlobal(pos.toPoint()), button, buttons, Qt::NoModifier);
-  QApplication::sendEvent(w, &e);
-}
+using sketch::testing::send_mouse;
 
 void send_tablet(QWidget* w, QEvent::Type type, QPointF pos, double pressure, int tilt_x) {
   QTabletEvent e(type, pos, w->mapToGlobal(pos.toPoint()), QTabletEvent::Stylus, QTabletEvent::Pen,

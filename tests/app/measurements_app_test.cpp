@@ -29,6 +29,7 @@
 #include <optional>
 #include <sstream>
 
+#include "app_test_input.h"
 #include "app_test_support.h"
 #include "document_files.h"
 #include "main_window.h"
@@ -48,11 +49,7 @@ namespace {
 const char* kHeader =
     "id,kind,label,category,length,surface_length,chord,area,perimeter,angle,points";
 
-void send_mouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button) {
-  const Qt::MouseButtons buttons = type == QEvent::MouseButtonRelease ? Qt::NoButton : button;
-  QMouseEvent e(type, pos, w->mapToGlobal(pos.toPoint()), button, buttons, Qt::NoModifier);
-  QApplication::sendEvent(w, &e);
-}
+using sketch::testing::send_mouse;
 
 /// Drags the left button around an ellipse centred at (cx, cy) (fractions of the view), radii
 /// (rx, ry) (fractions of its width and height), ending 0.5% of a turn short of the start (the

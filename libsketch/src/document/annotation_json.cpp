@@ -118,6 +118,7 @@ Json control_point_value(const ControlPoint& p) {
     j["normal"] = to_json(p.position->normal);
   } else {
     j["point"] = nullptr;
+    if (p.skipped) j["skipped"] = true;
   }
   return j;
 }
@@ -127,7 +128,9 @@ ControlPoint control_point_from(const Json& j, const std::string& place, Surface
   ControlPoint p;
   if (const Json* n = optional_member(j, "name")) p.name = string(*n, dot(place, "name"), kMaxText);
   const Json& point = member(j, "point", place);
-  if (point.is_null()) return p;  // skipped: no position yet
+  if (const Json* s = optional_member(j, "skipped")) p.skipped = boolean(*s, dot(place, "skipped"));
+  if (point.is_null()) return p;  // not placed yet, or skipped
+  if (p.skipped) fail(dot(place, "skipped"), "a skipped point has no position (\"point\": null)");
   p.position =
       bound_point_from(point, member(j, "attachment", place), optional_member(j, "normal"),
                        dot(place, "point"), dot(place, "attachment"), dot(place, "normal"), count);
@@ -216,6 +219,8 @@ Json category_value(const Category& category) {
   j["name"] = category.name;
   j["color"] = color_value(category.color);
   j["description"] = category.description;
+  if (!category.visible) j["visible"] = false;
+  if (category.locked) j["locked"] = true;
   return j;
 }
 
@@ -227,6 +232,8 @@ Category category_from(const Json& j, const std::string& place) {
   if (const Json* v = optional_member(j, "color")) c.color = color_from(*v, dot(place, "color"));
   if (const Json* v = optional_member(j, "description"))
     c.description = string(*v, dot(place, "description"), kMaxText);
+  if (const Json* v = optional_member(j, "visible")) c.visible = boolean(*v, dot(place, "visible"));
+  if (const Json* v = optional_member(j, "locked")) c.locked = boolean(*v, dot(place, "locked"));
   return c;
 }
 

@@ -3,6 +3,8 @@
 // which file version its contents need.
 #include "sketch/document/document.h"
 
+#include <stdexcept>
+
 namespace sketch {
 
 const Category* Document::category(const std::string& name) const {
@@ -19,6 +21,36 @@ const AnnotationInfo* Document::annotation(int id) const {
   for (const Markup& m : markups)
     if (m.info.id == id) return &m.info;
   return nullptr;
+}
+
+bool Document::shown(const AnnotationInfo& info) const {
+  const Category* c = info.category.empty() ? nullptr : category(info.category);
+  return !c || c->visible;
+}
+
+bool Document::locked(const AnnotationInfo& info) const {
+  const Category* c = info.category.empty() ? nullptr : category(info.category);
+  return c && c->locked;
+}
+
+void rename_category(Document& document, const std::string& from, const std::string& to) {
+  if (!document.category(from))
+    throw std::invalid_argument("there is no category \"" + from + "\"");
+  if (to.empty()) throw std::invalid_argument("a category needs a name");
+  if (to == from) return;
+  if (document.category(to))
+    throw std::invalid_argument("there is a category \"" + to + "\" already");
+  for (Category& c : document.categories)
+    if (c.name == from) c.name = to;
+  auto move = [&](AnnotationInfo& info) {
+    if (info.category == from) info.category = to;
+  };
+  for (DrawnStroke& s : document.strokes)
+    move(s.info);
+  for (SurfaceCurve& c : document.curves)
+    move(c.info);
+  for (Markup& m : document.markups)
+    move(m.info);
 }
 
 namespace {

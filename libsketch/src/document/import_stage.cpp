@@ -339,7 +339,7 @@ ImportReport apply_import(Document& document_in, const Scene& scene, const Impor
       m.kind = a.kind;
       m.color = a.color;
       for (std::size_t k = 0; k < a.points.size(); ++k)
-        m.points.push_back(ControlPoint{a.points[k].name, bound[k]});
+        m.points.push_back(ControlPoint{a.points[k].name, bound[k], a.points[k].skipped});
       document.markups.push_back(std::move(m));
       continue;
     }

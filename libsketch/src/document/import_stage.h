@@ -23,6 +23,7 @@ struct FilePoint {
   /// hash matches and it still lies at `position`; otherwise the point is snapped.
   std::optional<SurfaceHit> binding;
   std::size_t index = 0;  ///< in the file's markup
+  bool skipped = false;   ///< a template landmark skipped (our own export says so)
 };
 
 struct FileAnnotation {

@@ -11,6 +11,7 @@
 #include <numbers>
 #include <string>
 
+#include "document_parts.h"
 #include "interop_support.h"
 #include "sketch/document/exports.h"
 
@@ -130,6 +131,12 @@ Json extension(const Document& document, const Item& item,
     j["region"] = region_value(**item.region);
     if ((*item.region)->seed) note_mesh(*(*item.region)->seed);
   }
+  if (item.markup) {
+    Json skipped = Json::array();
+    for (std::size_t i = 0; i < item.markup->points.size(); ++i)
+      if (item.markup->points[i].skipped) skipped.push_back(i);
+    if (!skipped.empty()) j["skipped"] = std::move(skipped);
+  }
   j["mesh_hashes"] = std::move(hashes);
   j["attachments"] = std::move(attachments);
   j["normals"] = std::move(normals);
@@ -197,9 +204,7 @@ void write_markups(const Document& document, std::ostream& out, const ExportOpti
     markups.push_back(markup_json(document, item, system));
   Json categories = Json::array();
   for (const Category& c : document.categories)
-    categories.push_back({{"name", c.name},
-                          {"color", {c.color.r, c.color.g, c.color.b}},
-                          {"description", c.description}});
+    categories.push_back(document_parts::category_value(c));
   const Json doc = {{"@schema",
                      "https://raw.githubusercontent.com/slicer/slicer/master/Modules/Loadable/"
                      "Markups/Resources/Schema/markups-schema-v1.0.3.json#"},

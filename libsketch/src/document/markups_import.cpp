@@ -122,6 +122,16 @@ void read_extension(const Json& ext, const std::string& place, const SlicerType&
       p.binding = binding_of(at_i, normals ? &(*normals)[i] : nullptr, at(ap, i), at(np, i));
       p.binding->point = *p.position;
     }
+  if (const Json* s = optional_member(ext, "skipped")) {
+    const std::string sp = dot(place, "skipped");
+    array(*s, sp, kMaxDocumentItems);
+    for (std::size_t i = 0; i < s->size(); ++i) {
+      const auto k = static_cast<std::size_t>(
+          integer((*s)[i], at(sp, i), 0, static_cast<long long>(point_count) - 1));
+      if (a.points[k].position) fail(at(sp, i), "a skipped point has no position");
+      a.points[k].skipped = true;
+    }
+  }
   if (const Json* r = optional_member(ext, "region")) {
     const std::string rp = dot(place, "region");
     object(*r, rp);
@@ -261,13 +271,7 @@ struct Reader {
     array(*cats, cp, kMaxDocumentItems);
     for (std::size_t i = 0; i < cats->size(); ++i) {
       const std::string p = at(cp, i);
-      const Json& c = object((*cats)[i], p);
-      Category category;
-      category.name = string(member(c, "name", p), dot(p, "name"), kMaxText);
-      if (const Json* col = optional_member(c, "color"))
-        category.color = document_parts::color_from(*col, dot(p, "color"));
-      category.description = text(c, "description", p);
-      out.categories.push_back(std::move(category));
+      out.categories.push_back(document_parts::category_from((*cats)[i], p));
     }
   }
 };

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace sketch {
 namespace {
@@ -91,17 +92,27 @@ DrawnStroke draw_stroke(const Scene& scene, Stroke stroke) {
   drawn.stroke = std::move(stroke);
   reproject(drawn, scene);
   if (ends_meet(drawn) && !drawn.curve.segments.empty()) {
-    SurfacePath path = drawn.paths.front();
     try {
-      close_path(scene, path);
-      drawn.paths.front() = std::move(path);
-      drawn.closed = true;
-      close_curve(drawn.curve);
+      close_stroke(drawn, scene);
     } catch (const PathError&) {
       // The ends cannot be joined on the surface (a hole between them): the stroke stays open.
     }
   }
   return drawn;
+}
+
+void close_stroke(DrawnStroke& drawn, const Scene& scene) {
+  if (drawn.closed) throw std::invalid_argument("the stroke is closed already");
+  if (drawn.paths.size() != 1 || drawn.projection.pieces.size() != 1)
+    throw std::invalid_argument("the stroke is in " + std::to_string(drawn.paths.size()) +
+                                " pieces; only a stroke in one piece can close");
+  if (drawn.paths.front().points.size() < 2)
+    throw PathError("the stroke has no path on the surface to close");
+  SurfacePath path = drawn.paths.front();
+  close_path(scene, path);
+  drawn.paths.front() = std::move(path);
+  drawn.closed = true;
+  close_curve(drawn.curve);
 }
 
 void refit(DrawnStroke& drawn) {

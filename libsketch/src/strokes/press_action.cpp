@@ -14,6 +14,10 @@ PressAction press_action(Tool tool, Pointer pointer, PressButton button) {
       return PressAction::select;
     case Tool::erase:
       return PressAction::erase;
+    case Tool::landmark:
+    case Tool::line:
+    case Tool::angle:
+      return PressAction::place_point;
     case Tool::plane:
       return pointer == Pointer::mouse ? PressAction::move_plane : PressAction::none;
   }

@@ -2,6 +2,8 @@
 # Annotations: bound surface polylines, regions and their areas, landmarks, measurements.
 add_executable(sketch_annotations_tests
   annotation_document_test.cpp
+  close_command_test.cpp
+  landmark_template_test.cpp
   markups_test.cpp
   measurements_test.cpp
   mesh_adjacency_test.cpp

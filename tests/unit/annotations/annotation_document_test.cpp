@@ -42,11 +42,12 @@ Document annotated(const TempFolder& folder) {
   DrawingPlane floor;
   d.planes.push_back({floor, nullptr});
   d.unit = "um";
-  d.categories = {{"bone", {0.9, 0.9, 0.8}, "cortical surface"}, {"tool mark", {1, 0, 0}, ""}};
+  d.categories = {{"bone", {0.9, 0.9, 0.8}, "cortical surface"},
+                  {"tool mark", {1, 0, 0}, "", false, true}};  // hidden and locked
   Markup template_marks;
   template_marks.info = {0, "skull", "bone", "Martin's landmarks", {"adult", "left"}};
   template_marks.points = {{"nasion", on_mesh(0, 4, 0.25, 0.5, {1, 2, 3})},
-                           {"bregma", std::nullopt},
+                           {"bregma", std::nullopt, true},  // skipped
                            {"lambda", on_plane(1, {0.5, -1, 0})}};
   Markup line;
   line.kind = MarkupKind::line;
@@ -148,6 +149,11 @@ TEST(DocumentVersion2, EveryKindLoadsBackIdentical) {
   EXPECT_EQ(a["annotations"][0]["kind"], "curve");
   EXPECT_EQ(a["annotations"][2]["kind"], "line");
   EXPECT_TRUE(a["annotations"][1]["points"][1]["point"].is_null());
+  EXPECT_EQ(a["annotations"][1]["points"][1]["skipped"], true);
+  EXPECT_FALSE(a["annotations"][1]["points"][0].contains("skipped"));
+  EXPECT_EQ(a["categories"][1]["visible"], false);
+  EXPECT_EQ(a["categories"][1]["locked"], true);
+  EXPECT_FALSE(a["categories"][0].contains("visible"));
 
   const Document b = load_document(folder.file("a.sketch.json"));
   ASSERT_EQ(b.markups.size(), 3u);
@@ -239,6 +245,9 @@ TEST(DocumentVersion2, BadFilesSayWhereAndWhat) {
       {[](json& j) { j["categories"][1]["name"] = "bone"; },
        "categories[1]: a second category named \"bone\""},
       {[](json& j) { j["strokes"] = json::array(); }, "version 2 keeps strokes in \"annotations\""},
+      {[](json& j) { j["annotations"][1]["points"][0]["skipped"] = true; },
+       "annotations[1].points[0].skipped: a skipped point has no position"},
+      {[](json& j) { j["categories"][0]["locked"] = "yes"; }, "categories[0].locked"},
       {[](json& j) { j["version"] = 3; }, "newer sketch3d (document version 3"},
   };
   for (const Case& c : cases) {
@@ -253,6 +262,26 @@ TEST(DocumentVersion2, BadFilesSayWhereAndWhat) {
       EXPECT_NE(std::string(e.what()).find("bad.sketch.json"), std::string::npos) << e.what();
     }
   }
+}
+
+TEST(DocumentVersion2, CategoriesRenameShowAndLock) {
+  TempFolder folder;
+  Document d = annotated(folder);
+  const Markup& angle = d.markups[2];
+  EXPECT_FALSE(d.shown(angle.info));
+  EXPECT_TRUE(d.locked(angle.info));
+  EXPECT_TRUE(d.shown(d.markups[1].info)) << "no category: always shown";
+  EXPECT_FALSE(d.locked(d.markups[1].info));
+  rename_category(d, "tool mark", "cut mark");
+  EXPECT_EQ(d.markups[2].info.category, "cut mark");
+  EXPECT_EQ(d.categories[1].name, "cut mark");
+  EXPECT_EQ(d.markups[0].info.category, "bone");
+  EXPECT_TRUE(d.locked(d.markups[2].info));
+  EXPECT_THROW(rename_category(d, "cut mark", "bone"), std::invalid_argument);
+  EXPECT_THROW(rename_category(d, "cut mark", ""), std::invalid_argument);
+  EXPECT_THROW(rename_category(d, "teeth", "x"), std::invalid_argument);
+  EXPECT_NO_THROW((void)saved_json(d, folder, "renamed.sketch.json"));
+  EXPECT_NO_THROW((void)load_document(folder.file("renamed.sketch.json")));
 }
 
 }  // namespace

@@ -97,12 +97,13 @@ struct SphereWorld {
   /// drawn stroke when `stroke` is given.
   Document annotated(const DrawnStroke* stroke) const {
     Document d = empty;
-    d.categories = {{"bone", {0.1, 0.2, 0.3}, "skeletal landmarks"}, {"unused", {}, ""}};
+    d.categories = {{"bone", {0.1, 0.2, 0.3}, "skeletal landmarks"},
+                    {"unused", {}, "", false, true}};
     if (stroke) d.strokes.push_back(*stroke);
     Markup lm;
     lm.info = {3, "skull", "bone", "three landmarks", {"template", "left"}};
     lm.points = {{"nasion", on(kCentre + Vec3d{0.2, 0.1, 0.97})},
-                 {"skipped", std::nullopt},
+                 {"skipped", std::nullopt, true},
                  {"gonion", on(kCentre + Vec3d{-0.5, 0.5, 0.7})}};
     lm.color = {0.5, 0.25, 1};
     Markup line;

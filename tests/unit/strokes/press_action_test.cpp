@@ -8,13 +8,16 @@
 namespace sketch {
 namespace {
 
-constexpr Tool kTools[] = {Tool::draw, Tool::plane, Tool::select, Tool::erase};
+constexpr Tool kTools[] = {Tool::draw,     Tool::plane, Tool::select, Tool::erase,
+                           Tool::landmark, Tool::line,  Tool::angle};
 
 TEST(PressAction, TheMouseLeftButtonDoesWhatTheToolSays) {
   EXPECT_EQ(press_action(Tool::draw, Pointer::mouse, PressButton::left), PressAction::draw);
   EXPECT_EQ(press_action(Tool::select, Pointer::mouse, PressButton::left), PressAction::select);
   EXPECT_EQ(press_action(Tool::erase, Pointer::mouse, PressButton::left), PressAction::erase);
   EXPECT_EQ(press_action(Tool::plane, Pointer::mouse, PressButton::left), PressAction::move_plane);
+  for (const Tool t : {Tool::landmark, Tool::line, Tool::angle})
+    EXPECT_EQ(press_action(t, Pointer::mouse, PressButton::left), PressAction::place_point);
 }
 
 TEST(PressAction, RightRotatesAndMiddlePansInEveryTool) {
@@ -30,6 +33,7 @@ TEST(PressAction, ThePenTipDoesWhatTheToolSaysButLeavesThePlaneHandleAlone) {
   EXPECT_EQ(press_action(Tool::select, Pointer::pen_tip), PressAction::select);
   EXPECT_EQ(press_action(Tool::erase, Pointer::pen_tip), PressAction::erase);
   EXPECT_EQ(press_action(Tool::plane, Pointer::pen_tip), PressAction::none);
+  EXPECT_EQ(press_action(Tool::landmark, Pointer::pen_tip), PressAction::place_point);
 }
 
 TEST(PressAction, TheEraserEndErasesInEveryTool) {

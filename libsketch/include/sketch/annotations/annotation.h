@@ -17,11 +17,14 @@
 
 namespace sketch {
 
-/// A class of annotations: a name (unique in the document), its colour and what it means.
+/// A class of annotations: a name (unique in the document), its colour and what it means, and
+/// whether its annotations are shown and may be changed.
 struct Category {
   std::string name;
   Color color;
   std::string description;
+  bool visible = true;
+  bool locked = false;  ///< its annotations cannot be erased, moved or edited in the app
   bool operator==(const Category&) const = default;
 };
 
@@ -46,11 +49,12 @@ enum class MarkupKind {
 const char* markup_kind_name(MarkupKind kind);
 MarkupKind parse_markup_kind(const std::string& name);
 
-/// One named point of a markup. A template's landmark that the user skipped has no position
-/// (exported to Slicer as positionStatus "undefined").
+/// One named point of a markup. A template's landmark not placed yet, or skipped, has no
+/// position (exported to Slicer as positionStatus "undefined").
 struct ControlPoint {
   std::string name;
   std::optional<SurfaceHit> position;  ///< bound to a mesh or plane, or free (kViewPlane)
+  bool skipped = false;                ///< the user skipped it in a template's walk
   bool operator==(const ControlPoint&) const = default;
 };
 

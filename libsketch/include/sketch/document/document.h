@@ -66,6 +66,10 @@ struct Document {
   const Category* category(const std::string& name) const;
   /// The annotation with that id, of any kind (nullptr when none has it).
   const AnnotationInfo* annotation(int id) const;
+  /// Whether an annotation is shown (its category is visible; one without a category always
+  /// is) and whether it is locked (its category is locked).
+  bool shown(const AnnotationInfo& info) const;
+  bool locked(const AnnotationInfo& info) const;
   /// The version save_document writes: 2 when loaded_version is 2 or the document uses what
   /// only version 2 can hold (curves, markups, categories, a unit other than mm, a category,
   /// description or tags on a stroke, a closed stroke, ids other than 1, 2, ... in order).
@@ -75,6 +79,11 @@ struct Document {
 /// Gives every annotation whose id is 0 the next id, in document order (strokes, curves,
 /// markups). save_document and document_to_json write ids as if this had run.
 void number_annotations(Document& document);
+
+/// Renames the category `from` and moves every annotation of it along. Throws
+/// std::invalid_argument when there is no category `from`, or `to` is empty or names another
+/// category.
+void rename_category(Document& document, const std::string& from, const std::string& to);
 
 /// Limits that keep a hostile file from exhausting memory.
 inline constexpr std::size_t kMaxDocumentBytes = std::size_t{1} << 30;

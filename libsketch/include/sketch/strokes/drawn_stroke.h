@@ -58,6 +58,12 @@ struct DrawnStroke {
 /// end back to its start ends the curve. When the closing walk fails, the stroke stays open.
 DrawnStroke draw_stroke(const Scene& scene, Stroke stroke);
 
+/// The Close command: closes an open stroke of one piece, its path walked from its end back to
+/// its start and a straight closing segment on its curve. Throws std::invalid_argument when the
+/// stroke is closed already or is not one piece, and PathError when its ends cannot be joined on
+/// the surface (a hole between them); the stroke is then unchanged.
+void close_stroke(DrawnStroke& drawn, const Scene& scene);
+
 /// Traces the stroke's bound polylines again from its points (one per piece; a piece whose
 /// walk fails gets an empty path) and walks a closed stroke's closing join. draw_stroke,
 /// reproject and follow_surfaces do this; measuring a version-1 stroke, which stores none,

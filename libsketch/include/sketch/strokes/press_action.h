@@ -6,8 +6,8 @@
 
 namespace sketch {
 
-/// The tool chosen in the toolbar.
-enum class Tool { draw, plane, select, erase };
+/// The tool chosen in the toolbar. Landmark, Line and Angle place markup points.
+enum class Tool { draw, plane, select, erase, landmark, line, angle };
 
 /// What touches the view: the mouse, the pen's tip, or the eraser end of the pen.
 enum class Pointer { mouse, pen_tip, eraser_end };
@@ -16,20 +16,22 @@ enum class Pointer { mouse, pen_tip, eraser_end };
 enum class PressButton { left, middle, right };
 
 enum class PressAction {
-  none,        ///< nothing happens
-  draw,        ///< a stroke begins; moving adds samples, releasing finishes it
-  erase,       ///< the stroke under the pointer is erased, and every stroke it moves over
-  select,      ///< the stroke (and surface point) under the pointer is selected, once
-  rotate,      ///< moving rotates the camera about its focal point
-  pan,         ///< moving pans the camera
-  move_plane,  ///< the press goes to the plane's 3D handle
+  none,         ///< nothing happens
+  draw,         ///< a stroke begins; moving adds samples, releasing finishes it
+  erase,        ///< the stroke under the pointer is erased, and every stroke it moves over
+  select,       ///< the stroke (and surface point) under the pointer is selected, once
+  rotate,       ///< moving rotates the camera about its focal point
+  pan,          ///< moving pans the camera
+  move_plane,   ///< the press goes to the plane's 3D handle
+  place_point,  ///< a markup point is placed there, or the point under the pointer is dragged
 };
 
 /// The rule:
 ///   - the right button rotates and the middle button pans, in every tool;
 ///   - the eraser end erases, in every tool;
 ///   - otherwise (left button, pen tip) the tool decides: Draw draws, Select selects, Erase
-///     erases; Plane gives the mouse to the plane's handle and ignores the pen.
+///     erases; Landmark, Line and Angle place (or drag) points; Plane gives the mouse to the
+///     plane's handle and ignores the pen.
 PressAction press_action(Tool tool, Pointer pointer, PressButton button = PressButton::left);
 
 }  // namespace sketch

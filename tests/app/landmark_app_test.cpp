@@ -1,0 +1,256 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Landmark, Line and Angle tools and the Close command in the real app, with real mouse and
+// key events under a virtual X server: a template walked through (place, skip, place again,
+// reorder), a landmark dragged over the surface, lines, angles, erasing, closing a stroke; and
+// every step undone and redone, giving back the document's JSON byte for byte.
+#include <QApplication>
+#include <QLabel>
+#include <QListWidget>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "app_test_input.h"
+#include "app_test_support.h"
+#include "document_files.h"
+#include "landmark_tool.h"
+#include "landmarks_panel.h"
+#include "main_window.h"
+#include "session.h"
+#include "sketch/annotations/measurements.h"
+#include "sketch/document/document.h"
+
+using namespace sketch;
+using namespace sketch::gui;
+using sketch::testing::click;
+using sketch::testing::send_mouse;
+
+namespace {
+
+std::string json_of(const Session& s) {
+  return document_to_json(s.document(), "/");
+}
+
+/// The point lies on the unit sphere (the tessellation's chords are within 1e-3 of it).
+bool on_sphere(const SurfaceHit& h) {
+  const double r = length(h.point);
+  return h.surface == 0 && h.triangle >= 0 && r > 0.998 && r < 1.0 + 1e-6;
+}
+
+QPushButton* button(QWidget* panel, const QString& text) {
+  for (QPushButton* b : panel->findChildren<QPushButton*>())
+    if (b->text() == text) return b;
+  qFatal("no button %s", qPrintable(text));
+}
+
+/// Undoes every step back to the first state, checking each, then redoes them all.
+void check_undo_redo(Session& session, const std::vector<std::string>& states) {
+  for (std::size_t i = states.size() - 1; i > 0; --i) {
+    session.undo_stack()->undo();
+    QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(states[i - 1]));
+  }
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    session.undo_stack()->redo();
+    QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(states[i]));
+  }
+}
+
+}  // namespace
+
+class LandmarkAppTest : public QObject {
+  Q_OBJECT
+ private:
+  QTemporaryDir dir_;
+  QString sphere_;
+
+  std::unique_ptr<MainWindow> open_sphere() {
+    auto w = std::make_unique<MainWindow>();
+    w->resize(900, 640);
+    w->show();
+    QSignalSpy opened(&w->files(), &DocumentFiles::opened);
+    w->files().new_document({sphere_}, {}, false);
+    if (!opened.wait(60000)) qFatal("the mesh did not load");
+    QTest::qWait(50);
+    Camera c;
+    c.position = {0, 0, 6};
+    c.focal_point = {0, 0, 0};
+    c.view_up = {0, 1, 0};
+    c.view_angle = 30;
+    w->view().camera_controller().apply(c);
+    w->view().render();
+    // Xvfb has no window manager to activate windows; shortcuts need an active window.
+    QApplication::setActiveWindow(w.get());
+    return w;
+  }
+
+  static QPointF centre(QWidget* v, double dx = 0, double dy = 0) {
+    return {0.5 * v->width() + dx, 0.5 * v->height() + dy};
+  }
+
+ private slots:
+  void initTestCase() {
+    QVERIFY(dir_.isValid());
+    sphere_ = testing::write_unit_sphere(dir_.path() + "/sphere.off", 48, 96);
+  }
+
+  void aTemplateIsWalkedThroughAndEveryStepUndoes() {
+    auto w = open_sphere();
+    QWidget* v = &w->view();
+    Session& session = w->session();
+    const QString path = dir_.path() + "/skull.txt";
+    std::ofstream(path.toStdString())
+        << "# four cranial landmarks\nnasion\nbregma\nlambda\ngonion\n";
+    qputenv("SKETCH3D_NO_DIALOGS", "1");  // ctest sets it too
+    qputenv("SKETCH3D_TEMPLATE", path.toUtf8());
+    std::vector<std::string> states{json_of(session)};
+
+    QTest::keyClick(w.get(), Qt::Key_L);  // the Landmark tool
+    QCOMPARE(w->view().mode(), ToolMode::landmark);
+    QVERIFY(w->landmarks_panel().isVisible());
+    QTest::mouseClick(button(&w->landmarks_panel(), "Load template…"), Qt::LeftButton);
+    states.push_back(json_of(session));
+    QCOMPARE(session.document().markups.size(), std::size_t{1});
+    const int id = session.document().markups[0].info.id;
+    QCOMPARE(w->landmark_tool().active_template(), id);
+    QCOMPARE(w->landmark_tool().prompt(), QString("1 of 4: nasion"));
+    QVERIFY(w->landmarks_panel().prompt()->text().contains("skull — 1 of 4: nasion"));
+
+    click(v, centre(v));  // nasion
+    states.push_back(json_of(session));
+    const Markup* m = &session.document().markups[0];
+    QVERIFY(m->points[0].position && on_sphere(*m->points[0].position));
+    QVERIFY(std::abs(m->points[0].position->point.z - 1) < 2e-3);  // facing the camera
+    QCOMPARE(w->landmark_tool().prompt(), QString("2 of 4: bregma"));
+
+    QTest::keyClick(w.get(), Qt::Key_N);  // skip bregma
+    states.push_back(json_of(session));
+    m = &session.document().markups[0];
+    QVERIFY(m->points[1].skipped && !m->points[1].position);
+    QCOMPARE(w->landmark_tool().prompt(), QString("3 of 4: lambda"));
+
+    click(v, centre(v, 60, -40));  // lambda
+    states.push_back(json_of(session));
+    QCOMPARE(w->landmark_tool().prompt(), QString("4 of 4: gonion"));
+
+    // Place nasion again, elsewhere: the walk then comes back to gonion.
+    w->landmarks_panel().list()->setCurrentRow(0);
+    QTest::mouseClick(button(&w->landmarks_panel(), "Place again"), Qt::LeftButton);
+    states.push_back(json_of(session));
+    QCOMPARE(w->landmark_tool().prompt(), QString("1 of 4: nasion"));
+    click(v, centre(v, -50, 30));
+    states.push_back(json_of(session));
+    m = &session.document().markups[0];
+    QVERIFY(m->points[0].position->point.x < -0.1);
+    QCOMPARE(w->landmark_tool().prompt(), QString("4 of 4: gonion"));
+    QVERIFY(w->landmarks_panel().list()->item(3)->text().startsWith("▶"));
+
+    // Reorder: gonion up one, before lambda.
+    w->landmarks_panel().list()->setCurrentRow(3);
+    QTest::mouseClick(button(&w->landmarks_panel(), "Up"), Qt::LeftButton);
+    states.push_back(json_of(session));
+    m = &session.document().markups[0];
+    QCOMPARE(QString::fromStdString(m->points[2].name), QString("gonion"));
+    QCOMPARE(w->landmark_tool().prompt(), QString("3 of 4: gonion"));
+    click(v, centre(v, 20, 70));  // gonion
+    states.push_back(json_of(session));
+    QCOMPARE(w->landmark_tool().prompt(), QString("4 landmarks: 3 placed, 1 skipped"));
+
+    // Drag lambda over the sphere: it slides on the surface; the drag is one undo step.
+    const Vec3d lambda_before = session.document().markups[0].points[3].position->point;
+    const QPointF from = centre(v, 60, -40);
+    send_mouse(v, QEvent::MouseButtonPress, from, Qt::LeftButton);
+    for (int i = 1; i <= 10; ++i)
+      send_mouse(v, QEvent::MouseMove, from + QPointF(-6 * i, 4 * i), Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, from + QPointF(-60, 40), Qt::LeftButton);
+    states.push_back(json_of(session));
+    m = &session.document().markups[0];
+    QCOMPARE(m->points.size(), std::size_t{4});  // moved, not added
+    const SurfaceHit& lambda = *m->points[3].position;
+    QVERIFY(on_sphere(lambda));
+    QVERIFY(length(lambda.point - lambda_before) > 0.1);
+    QVERIFY(std::abs(lambda.point.x) < 0.03 && std::abs(lambda.point.y) < 0.03);  // the centre
+
+    // Skipped points leave Slicer as "undefined" and come back skipped (our extension).
+    check_undo_redo(session, states);
+  }
+
+  void linesAnglesAndErasing() {
+    auto w = open_sphere();
+    QWidget* v = &w->view();
+    Session& session = w->session();
+    std::vector<std::string> states{json_of(session)};
+    QTest::keyClick(w.get(), Qt::Key_L);
+    click(v, centre(v));  // no template: a landmark of its own
+    states.push_back(json_of(session));
+    QCOMPARE(session.document().markups.size(), std::size_t{1});
+    QCOMPARE(QString::fromStdString(session.document().markups[0].info.label), QString("L1"));
+
+    QTest::keyClick(w.get(), Qt::Key_M);  // Line
+    click(v, centre(v, -80, 0));
+    QCOMPARE(w->landmark_tool().pending_points(), std::size_t{1});
+    QCOMPARE(session.document().markups.size(), std::size_t{1});
+    click(v, centre(v, 80, 0));
+    states.push_back(json_of(session));
+    QTest::keyClick(w.get(), Qt::Key_A);  // Angle
+    click(v, centre(v, -70, 50));
+    click(v, centre(v, 0, -40));  // (a press on a placed point would drag it)
+    click(v, centre(v, 70, 50));
+    states.push_back(json_of(session));
+    const auto& markups = session.document().markups;
+    QCOMPARE(markups.size(), std::size_t{3});
+    QCOMPARE(markups[1].kind, MarkupKind::line);
+    QCOMPARE(markups[2].kind, MarkupKind::angle);
+    const auto rows = measure_document(session.document(), &session.scene());
+    QCOMPARE(rows.size(), std::size_t{3});
+    const Vec3d a = markups[1].points[0].position->point, b = markups[1].points[1].position->point;
+    QVERIFY(rows[1].length && std::abs(*rows[1].length - length(b - a)) < 1e-12);
+    QVERIFY(rows[2].angle_deg && *rows[2].angle_deg > 20 && *rows[2].angle_deg < 180);
+
+    // Erase the line by its end; the Erase tool leaves the rest.
+    QTest::keyClick(w.get(), Qt::Key_E);
+    click(v, centre(v, 80, 0));
+    states.push_back(json_of(session));
+    QCOMPARE(markups.size(), std::size_t{2});
+    QCOMPARE(markups[1].kind, MarkupKind::angle);
+    QCOMPARE(session.document().next_id, 4);  // the line's id stays retired
+    check_undo_redo(session, states);
+  }
+
+  void theCloseCommandClosesTheSelectedStroke() {
+    auto w = open_sphere();
+    QWidget* v = &w->view();
+    Session& session = w->session();
+    std::vector<std::string> states{json_of(session)};
+    // Three quarters of a loop: it stays open when drawn.
+    const int n = 90;
+    auto point = [&](int i) {
+      const double t = 1.5 * std::numbers::pi * i / n;
+      return centre(v, 0.12 * v->width() * std::cos(t), 0.12 * v->height() * std::sin(t));
+    };
+    send_mouse(v, QEvent::MouseButtonPress, point(0), Qt::LeftButton);
+    for (int i = 1; i <= n; ++i)
+      send_mouse(v, QEvent::MouseMove, point(i), Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, point(n), Qt::LeftButton);
+    states.push_back(json_of(session));
+    QCOMPARE(session.document().strokes.size(), std::size_t{1});
+    QVERIFY(!session.document().strokes[0].closed);
+    QTest::keyClick(w.get(), Qt::Key_C);
+    states.push_back(json_of(session));
+    const DrawnStroke& s = session.document().strokes[0];
+    QVERIFY(s.closed && s.paths.size() == 1 && s.paths[0].closed);
+    const auto rows = measure_document(session.document(), &session.scene());
+    QCOMPARE(QString::fromStdString(rows[0].kind), QString("closed"));
+    QVERIFY2(rows[0].area && *rows[0].area > 0.05, rows[0].note.c_str());
+    QVERIFY(!w->close_selected());  // closed already: a message, nothing changes
+    QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(states.back()));
+    check_undo_redo(session, states);
+  }
+};
+
+QTEST_MAIN(LandmarkAppTest)
+#include "landmark_app_test.moc"
