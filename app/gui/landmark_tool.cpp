@@ -101,9 +101,13 @@ void LandmarkTool::cancel() {
 
 void LandmarkTool::press(double x, double y) {
   const Document& doc = session_.document();
-  dragging_ = point_under_pointer(doc.markups, view_.camera(), x, y, kGrabPx, [&](const Markup& m) {
-    return doc.shown(m.info) && !doc.locked(m.info);
-  });
+  dragging_ = point_under_pointer(doc.markups, view_.camera(), x, y, kGrabPx,
+                                  [&](const Markup& m) { return doc.shown(m.info); });
+  if (dragging_ && doc.locked(doc.markups[dragging_->markup].info)) {
+    dragging_.reset();
+    emit message(tr("That point's category is locked"));
+    return;  // not a new point on top of it either
+  }
   if (dragging_) {
     drag_id_ = doc.markups[dragging_->markup].info.id;
     ++drag_serial_;

@@ -17,8 +17,10 @@
 #include <QMimeData>
 #include <QStatusBar>
 #include <QToolBar>
+#include <QTreeWidget>
 
 #include "annotation_commands.h"
+#include "annotations_panel.h"
 #include "document_commands.h"
 #include "document_files.h"
 #include "landmark_tool.h"
@@ -58,11 +60,15 @@ MainWindow::MainWindow()
       this);
   landmark_tool_ = new LandmarkTool(*session_, *view_, this);
   landmarks_panel_ = new LandmarksPanel(*landmark_tool_, this);
+  annotations_panel_ = new AnnotationsPanel(*session_, this);
   addDockWidget(Qt::RightDockWidgetArea, strokes_panel_);
   addDockWidget(Qt::RightDockWidgetArea, plane_panel_);
   tabifyDockWidget(plane_panel_, landmarks_panel_);
   plane_panel_->raise();
+  tabifyDockWidget(strokes_panel_, annotations_panel_);
+  annotations_panel_->raise();
   landmarks_panel_->setMaximumWidth(340);
+  annotations_panel_->setMaximumWidth(340);
   auto* measurements = new MeasurementsPanel(*session_, this);
   addDockWidget(Qt::BottomDockWidgetArea, measurements);
   measurements->hide();  // View › Measurements; the view keeps its size until then
@@ -96,6 +102,14 @@ MainWindow::MainWindow()
   connect(view_, &SketchView::point_pressed, landmark_tool_, &LandmarkTool::press);
   connect(view_, &SketchView::point_moved, landmark_tool_, &LandmarkTool::move);
   connect(view_, &SketchView::point_released, landmark_tool_, &LandmarkTool::release);
+  connect(annotations_panel_, &AnnotationsPanel::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
+  connect(annotations_panel_->tree(), &QTreeWidget::currentItemChanged, this, [this] {
+    const int id = annotations_panel_->selected_id();
+    const auto& strokes = session_->document().strokes;
+    for (std::size_t i = 0; i < strokes.size(); ++i)
+      if (id > 0 && strokes[i].info.id == id) strokes_panel_->select(i);
+  });
   connect(landmark_tool_, &LandmarkTool::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(landmark_tool_, &LandmarkTool::template_changed, this,
@@ -244,6 +258,7 @@ void MainWindow::build_menus() {
   view->addAction(strokes_panel_->toggleViewAction());
   view->addAction(plane_panel_->toggleViewAction());
   view->addAction(landmarks_panel_->toggleViewAction());
+  view->addAction(annotations_panel_->toggleViewAction());
   view->addAction(findChild<MeasurementsPanel*>()->toggleViewAction());
 }
 

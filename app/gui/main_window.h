@@ -26,6 +26,7 @@ class PlaneGizmo;
 class TabletInput;
 class LandmarkTool;
 class LandmarksPanel;
+class AnnotationsPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -42,6 +43,7 @@ class MainWindow : public QMainWindow {
   PlanePanel& plane_panel() { return *plane_panel_; }
   LandmarkTool& landmark_tool() { return *landmark_tool_; }
   LandmarksPanel& landmarks_panel() { return *landmarks_panel_; }
+  AnnotationsPanel& annotations_panel() { return *annotations_panel_; }
   /// Edit › Close curve: closes the selected stroke on the surface (undoable); false, with a
   /// message saying why, when it cannot.
   bool close_selected();
@@ -85,6 +87,7 @@ class MainWindow : public QMainWindow {
   PlanePanel* plane_panel_;
   LandmarkTool* landmark_tool_;
   LandmarksPanel* landmarks_panel_;
+  AnnotationsPanel* annotations_panel_;
   std::unique_ptr<PlaneGizmo> gizmo_;
   TabletInput* tablet_input_;
   StrokeStyle style_ = StrokeStyle::tube;

@@ -5,22 +5,26 @@
 // every step undone and redone, giving back the document's JSON byte for byte.
 #include <QApplication>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QTreeWidget>
 
 #include <cmath>
 #include <fstream>
 #include <numbers>
 
+#include "annotations_panel.h"
 #include "app_test_input.h"
 #include "app_test_support.h"
 #include "document_files.h"
 #include "landmark_tool.h"
 #include "landmarks_panel.h"
 #include "main_window.h"
+#include "markup_actors.h"
 #include "session.h"
 #include "sketch/annotations/measurements.h"
 #include "sketch/document/document.h"
@@ -218,6 +222,70 @@ class LandmarkAppTest : public QObject {
     QCOMPARE(markups.size(), std::size_t{2});
     QCOMPARE(markups[1].kind, MarkupKind::angle);
     QCOMPARE(session.document().next_id, 4);  // the line's id stays retired
+    check_undo_redo(session, states);
+  }
+
+  void categoriesShowHideLockAndRename() {
+    auto w = open_sphere();
+    QWidget* v = &w->view();
+    Session& session = w->session();
+    AnnotationsPanel& panel = w->annotations_panel();
+    const auto* actors = w->findChild<MarkupActors*>();
+    QVERIFY(actors);
+    std::vector<std::string> states{json_of(session)};
+    QTest::keyClick(w.get(), Qt::Key_L);
+    click(v, centre(v));
+    states.push_back(json_of(session));
+    click(v, centre(v, 80, 0));
+    states.push_back(json_of(session));
+    QCOMPARE(actors->sphere_count(), std::size_t{2});
+    QVERIFY(panel.add_category("bone"));
+    states.push_back(json_of(session));
+    QVERIFY(!panel.add_category("bone"));  // one of that name already
+    QVERIFY(panel.set_annotation_category(1, "bone"));
+    states.push_back(json_of(session));
+    QVERIFY(panel.set_annotation_text(1, "nasion", "on the midline", "adult, left"));
+    states.push_back(json_of(session));
+    QCOMPARE(session.document().markups[0].info.tags, (std::vector<std::string>{"adult", "left"}));
+
+    // The tree: "bone" with landmark 1 under it, "(no category)" with landmark 2.
+    QTreeWidget* tree = panel.tree();
+    QCOMPARE(tree->topLevelItemCount(), 2);
+    QTreeWidgetItem* bone = tree->topLevelItem(0);
+    QCOMPARE(bone->text(0), QString("bone"));
+    QCOMPARE(bone->childCount(), 1);
+    QVERIFY(bone->child(0)->text(0).contains("#1 nasion"));
+    // Unticking Shown hides its landmark; ticking it shows it again.
+    bone->setCheckState(AnnotationsPanel::shown_column, Qt::Unchecked);
+    states.push_back(json_of(session));
+    QVERIFY(!session.document().categories[0].visible);
+    QCOMPARE(actors->sphere_count(), std::size_t{1});
+    tree->topLevelItem(0)->setCheckState(AnnotationsPanel::shown_column, Qt::Checked);
+    states.push_back(json_of(session));
+    QCOMPARE(actors->sphere_count(), std::size_t{2});
+    // Locked: the Erase tool and a drag leave it alone, and no landmark lands on top of it.
+    tree->topLevelItem(0)->setCheckState(AnnotationsPanel::locked_column, Qt::Checked);
+    states.push_back(json_of(session));
+    const std::string locked = json_of(session);
+    send_mouse(v, QEvent::MouseButtonPress, centre(v), Qt::LeftButton);
+    send_mouse(v, QEvent::MouseMove, centre(v, -40, 0), Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, centre(v, -40, 0), Qt::LeftButton);
+    QTest::keyClick(w.get(), Qt::Key_E);
+    click(v, centre(v));
+    QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(locked));
+    QVERIFY(!panel.set_annotation_text(1, "moved", "", ""));
+    // Renaming moves the annotations along.
+    QVERIFY(panel.rename_category("bone", "cortex"));
+    states.push_back(json_of(session));
+    QCOMPARE(QString::fromStdString(session.document().markups[0].info.category),
+             QString("cortex"));
+    QVERIFY(!panel.rename_category("cortex", ""));
+    // The filter keeps the rows that match.
+    QTest::keyClicks(panel.filter(), "L2");
+    int rows = 0;
+    for (QTreeWidgetItemIterator it(tree); *it; ++it)
+      if (!(*it)->data(0, Qt::UserRole).isNull()) ++rows;
+    QCOMPARE(rows, 1);
     check_undo_redo(session, states);
   }
 

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The annotations panel: every annotation (strokes, curves, landmarks, lines, angles) in a tree
+// by category, with a filter; each category shown or hidden and locked or not by the boxes on
+// its row; categories added, renamed, recoloured and described; the selected annotation's
+// label, category, description and tags edited. Every change is undoable.
+#pragma once
+
+#include <QDockWidget>
+
+#include <string>
+
+class QComboBox;
+class QLineEdit;
+class QPushButton;
+class QTreeWidget;
+class QTreeWidgetItem;
+
+namespace sketch::gui {
+
+class Session;
+
+class AnnotationsPanel : public QDockWidget {
+  Q_OBJECT
+ public:
+  AnnotationsPanel(Session& session, QWidget* parent);
+
+  /// Columns of the tree: the name, then the boxes of a category row.
+  enum Column { name_column, shown_column, locked_column };
+
+  QTreeWidget* tree() const { return tree_; }
+  QLineEdit* filter() const { return filter_; }
+  void refresh();
+
+  /// The selected annotation's id, or 0 (a category row, or nothing, is selected).
+  int selected_id() const;
+  void select_id(int id);
+  /// The category whose row (or one of whose annotations) is selected; "" for none.
+  std::string selected_category() const;
+
+  // What the buttons and fields do; false with a message when the change is not allowed.
+  bool add_category(const std::string& name);
+  bool rename_category(const std::string& from, const std::string& to);
+  bool set_category_shown(const std::string& name, bool shown);
+  bool set_category_locked(const std::string& name, bool locked);
+  /// Moves annotation `id` into `category` ("" for none).
+  bool set_annotation_category(int id, const std::string& category);
+  bool set_annotation_text(int id, const std::string& label, const std::string& description,
+                           const std::string& tags);
+
+ signals:
+  void message(const QString& text);
+
+ private:
+  void on_item_changed(QTreeWidgetItem* item, int column);
+  void show_selection();
+  void apply_fields();
+  bool locked_id(int id) const;
+
+  Session& session_;
+  QLineEdit* filter_;
+  QTreeWidget* tree_;
+  QLineEdit *label_, *description_, *tags_;
+  QComboBox* category_;
+  QPushButton *add_, *rename_, *colour_;
+  bool refreshing_ = false;
+};
+
+}  // namespace sketch::gui
