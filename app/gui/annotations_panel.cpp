@@ -83,8 +83,11 @@ AnnotationsPanel::AnnotationsPanel(Session& session, QWidget* parent)
   tree_->setColumnCount(3);
   tree_->setHeaderLabels({tr("Annotation"), tr("Shown"), tr("Locked")});
   tree_->header()->setSectionResizeMode(name_column, QHeaderView::Stretch);
+  tree_->header()->setSectionResizeMode(shown_column, QHeaderView::ResizeToContents);
+  tree_->header()->setSectionResizeMode(locked_column, QHeaderView::ResizeToContents);
   tree_->header()->setStretchLastSection(false);
-  layout->addWidget(tree_);
+  tree_->setMinimumHeight(120);
+  layout->addWidget(tree_, 1);
   auto* buttons = new QHBoxLayout;
   for (QPushButton* b : {add_, rename_, colour_})
     buttons->addWidget(b);
@@ -170,13 +173,14 @@ void AnnotationsPanel::refresh() {
   for (const Category& c : doc.categories)
     group(c.name);
   for (const Row& r : rows_of(doc)) {
-    const QString text = tr("%1 #%2 %3").arg(r.kind).arg(r.id).arg(r.label);
+    const QString what = tr("%1 #%2").arg(r.kind).arg(r.id);
+    const QString text = r.label.isEmpty() ? what : tr("%1 · %2").arg(r.label, what);
     const QString tags = tags_text(r.info->tags);
     if (!filter.isEmpty() && !text.contains(filter, Qt::CaseInsensitive) &&
         !tags.contains(filter, Qt::CaseInsensitive))
       continue;
     auto* item = new QTreeWidgetItem(group(r.info->category));
-    item->setText(name_column, text.trimmed());
+    item->setText(name_column, text);
     item->setData(name_column, kIdRole, r.id);
     if (!doc.shown(*r.info)) item->setForeground(name_column, Qt::gray);
   }

@@ -34,10 +34,14 @@ LandmarksPanel::LandmarksPanel(LandmarkTool& tool, QWidget* parent)
   prompt_->setFont(bold);
   layout->addWidget(prompt_);
   layout->addWidget(list_);
-  auto* row = new QHBoxLayout;
-  for (QPushButton* b : {skip_, again_, up_, down_, stop_})
-    row->addWidget(b);
-  layout->addLayout(row);
+  auto* walk = new QHBoxLayout;
+  for (QPushButton* b : {skip_, again_, stop_})
+    walk->addWidget(b);
+  layout->addLayout(walk);
+  auto* order = new QHBoxLayout;
+  for (QPushButton* b : {up_, down_})
+    order->addWidget(b);
+  layout->addLayout(order);
   setWidget(body);
   skip_->setToolTip(tr("Leave the next landmark undefined and go on (N)"));
   // An action, not the button's shortcut: a focused list would take the key as a search.

@@ -254,7 +254,7 @@ class LandmarkAppTest : public QObject {
     QTreeWidgetItem* bone = tree->topLevelItem(0);
     QCOMPARE(bone->text(0), QString("bone"));
     QCOMPARE(bone->childCount(), 1);
-    QVERIFY(bone->child(0)->text(0).contains("#1 nasion"));
+    QCOMPARE(bone->child(0)->text(0), QString("nasion · landmarks #1"));
     // Unticking Shown hides its landmark; ticking it shows it again.
     bone->setCheckState(AnnotationsPanel::shown_column, Qt::Unchecked);
     states.push_back(json_of(session));

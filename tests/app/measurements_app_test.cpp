@@ -32,9 +32,11 @@
 #include "app_test_input.h"
 #include "app_test_support.h"
 #include "document_files.h"
+#include "landmarks_panel.h"
 #include "main_window.h"
 #include "markup_actors.h"
 #include "measurements_panel.h"
+#include "plane_panel.h"
 #include "region_actors.h"
 #include "session.h"
 #include "sketch/annotations/measurements.h"
@@ -365,6 +367,9 @@ class MeasurementsAppTest : public QObject {
   void annotatedScanForTheReadme() {
     auto w = window({QString(SKETCH_SAMPLE_SCAN)}, {1280, 900}, true);
     show_measurements(*w);
+    // The Annotations tree has the right side to itself.
+    w->plane_panel().hide();
+    w->landmarks_panel().hide();
     w->set_stroke_style(StrokeStyle::tube);
     QTest::qWait(50);
     // The view is smaller with the panel: reset it (Home), then a little nearer.
