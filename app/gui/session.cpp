@@ -105,17 +105,10 @@ void Session::put_markup(int id, std::optional<Markup> markup) {
 }
 
 void Session::set_info(int id, const AnnotationInfo& info) {
-  auto put = [&](AnnotationInfo& target) {
-    if (target.id != id) return;
-    target = info;
-    target.id = id;
-  };
-  for (DrawnStroke& s : document_.strokes)
-    put(s.info);
-  for (SurfaceCurve& c : document_.curves)
-    put(c.info);
-  for (Markup& m : document_.markups)
-    put(m.info);
+  if (AnnotationInfo* target = document_.annotation(id)) {
+    *target = info;
+    target->id = id;
+  }
   emit strokes_changed();
 }
 

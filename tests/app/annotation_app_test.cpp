@@ -12,6 +12,7 @@
 
 #include "app_test_input.h"
 #include "app_test_support.h"
+#include "app_test_window.h"
 #include "document_files.h"
 #include "main_window.h"
 #include "session.h"
@@ -53,23 +54,7 @@ class AnnotationAppTest : public QObject {
   QTemporaryDir dir_;
   QString sphere_;
 
-  std::unique_ptr<MainWindow> open_sphere() {
-    auto w = std::make_unique<MainWindow>();
-    w->resize(900, 640);
-    w->show();
-    QSignalSpy opened(&w->files(), &DocumentFiles::opened);
-    w->files().new_document({sphere_}, {}, false);
-    if (!opened.wait(60000)) qFatal("the mesh did not load");
-    QTest::qWait(50);
-    Camera c;
-    c.position = {0, 0, 6};
-    c.focal_point = {0, 0, 0};
-    c.view_up = {0, 1, 0};
-    c.view_angle = 30;
-    w->view().camera_controller().apply(c);
-    w->view().render();
-    return w;
-  }
+  std::unique_ptr<MainWindow> open_sphere() { return testing::window_on(sphere_); }
 
  private slots:
   void initTestCase() {

@@ -20,6 +20,7 @@
 #include "annotations_panel.h"
 #include "app_test_input.h"
 #include "app_test_support.h"
+#include "app_test_window.h"
 #include "document_files.h"
 #include "landmark_tool.h"
 #include "landmarks_panel.h"
@@ -72,25 +73,7 @@ class LandmarkAppTest : public QObject {
   QTemporaryDir dir_;
   QString sphere_;
 
-  std::unique_ptr<MainWindow> open_sphere() {
-    auto w = std::make_unique<MainWindow>();
-    w->resize(900, 640);
-    w->show();
-    QSignalSpy opened(&w->files(), &DocumentFiles::opened);
-    w->files().new_document({sphere_}, {}, false);
-    if (!opened.wait(60000)) qFatal("the mesh did not load");
-    QTest::qWait(50);
-    Camera c;
-    c.position = {0, 0, 6};
-    c.focal_point = {0, 0, 0};
-    c.view_up = {0, 1, 0};
-    c.view_angle = 30;
-    w->view().camera_controller().apply(c);
-    w->view().render();
-    // Xvfb has no window manager to activate windows; shortcuts need an active window.
-    QApplication::setActiveWindow(w.get());
-    return w;
-  }
+  std::unique_ptr<MainWindow> open_sphere() { return testing::window_on(sphere_); }
 
   static QPointF centre(QWidget* v, double dx = 0, double dy = 0) {
     return {0.5 * v->width() + dx, 0.5 * v->height() + dy};

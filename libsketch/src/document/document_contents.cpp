@@ -13,14 +13,37 @@ const Category* Document::category(const std::string& name) const {
   return nullptr;
 }
 
+namespace {
+
+/// Calls f on the info of every annotation, in document order (strokes, curves, markups).
+template <class D, class F>
+void each_info(D& document, F f) {
+  for (auto& s : document.strokes)
+    f(s.info);
+  for (auto& c : document.curves)
+    f(c.info);
+  for (auto& m : document.markups)
+    f(m.info);
+}
+
+/// The info with that id in a document or a const one, or nullptr.
+template <class D>
+auto find_info(D& document, int id) -> decltype(&document.strokes.front().info) {
+  decltype(&document.strokes.front().info) found = nullptr;
+  each_info(document, [&](auto& info) {
+    if (!found && info.id == id) found = &info;
+  });
+  return found;
+}
+
+}  // namespace
+
 const AnnotationInfo* Document::annotation(int id) const {
-  for (const DrawnStroke& s : strokes)
-    if (s.info.id == id) return &s.info;
-  for (const SurfaceCurve& c : curves)
-    if (c.info.id == id) return &c.info;
-  for (const Markup& m : markups)
-    if (m.info.id == id) return &m.info;
-  return nullptr;
+  return find_info(*this, id);
+}
+
+AnnotationInfo* Document::annotation(int id) {
+  return find_info(*this, id);
 }
 
 bool Document::shown(const AnnotationInfo& info) const {
@@ -42,15 +65,9 @@ void rename_category(Document& document, const std::string& from, const std::str
     throw std::invalid_argument("there is a category \"" + to + "\" already");
   for (Category& c : document.categories)
     if (c.name == from) c.name = to;
-  auto move = [&](AnnotationInfo& info) {
+  each_info(document, [&](AnnotationInfo& info) {
     if (info.category == from) info.category = to;
-  };
-  for (DrawnStroke& s : document.strokes)
-    move(s.info);
-  for (SurfaceCurve& c : document.curves)
-    move(c.info);
-  for (Markup& m : document.markups)
-    move(m.info);
+  });
 }
 
 namespace {
@@ -75,15 +92,9 @@ int Document::file_version() const {
 }
 
 void number_annotations(Document& document) {
-  auto number = [&](AnnotationInfo& info) {
+  each_info(document, [&](AnnotationInfo& info) {
     if (info.id == 0) info.id = document.take_id();
-  };
-  for (DrawnStroke& s : document.strokes)
-    number(s.info);
-  for (SurfaceCurve& c : document.curves)
-    number(c.info);
-  for (Markup& m : document.markups)
-    number(m.info);
+  });
 }
 
 }  // namespace sketch

@@ -66,6 +66,7 @@ struct Document {
   const Category* category(const std::string& name) const;
   /// The annotation with that id, of any kind (nullptr when none has it).
   const AnnotationInfo* annotation(int id) const;
+  AnnotationInfo* annotation(int id);
   /// Whether an annotation is shown (its category is visible; one without a category always
   /// is) and whether it is locked (its category is locked).
   bool shown(const AnnotationInfo& info) const;
