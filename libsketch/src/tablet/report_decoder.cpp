@@ -2,6 +2,7 @@
 #include "sketch/tablet/report_decoder.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace sketch::tablet {
 
@@ -51,6 +52,8 @@ double tilt_degrees(const PenField& f, std::int64_t value) {
     const double hi = double(f.physical_hi());
     degrees = (lo + t * (hi - lo)) * *scale;
   }
+  // A descriptor's physical range and unit exponent can make that infinite times zero.
+  if (std::isnan(degrees)) return 0.0;
   return std::clamp(degrees, -90.0, 90.0);
 }
 
