@@ -26,6 +26,7 @@ void Cutter::read_path(const SurfacePath& path) {
   if (scene_.kind(surface_) != SurfaceKind::mesh)
     throw RegionError("The curve lies on a drawing plane: regions are cut out of meshes only.");
   mesh_ = &scene_.mesh(surface_);
+  adjacency_ = &scene_.adjacency(surface_);
   placement_ = scene_.placement(surface_);
   // The placement's linear part A maps a local cross product n of two edges to the world's
   // as cof(A) n: columns c1 x c2, c2 x c0, c0 x c1 of A's columns.
@@ -38,6 +39,7 @@ void Cutter::read_path(const SurfacePath& path) {
       throw RegionError("The curve leaves its mesh at " + point_name(i) +
                         ": a region lies on one mesh.");
     const std::uint32_t id = intern(classify(hit, i));
+    if (id >= node_index_.size()) node_index_.push_back(i);
     if (curve_.empty() || curve_.back() != id) {
       curve_.push_back(id);
       curve_index_.push_back(i);
@@ -55,12 +57,22 @@ Node Cutter::classify(const SurfaceHit& hit, std::size_t index) const {
   if (hit.triangle < 0 || static_cast<std::size_t>(hit.triangle) >= mesh().triangle_count())
     throw RegionError("The curve's " + point_name(index) + " names no triangle of its mesh.");
   Node n;
-  n.tri = static_cast<std::uint32_t>(hit.triangle);
-  const auto& v = mesh().triangles[n.tri];
-  const std::array<double, 3> w{1 - hit.b1 - hit.b2, hit.b1, hit.b2};
+  const auto own = static_cast<std::uint32_t>(hit.triangle);
+  std::array<double, 3> w{1 - hit.b1 - hit.b2, hit.b1, hit.b2};
   for (double x : w)
     if (!std::isfinite(x) || x < -kOutside || x > 1 + kOutside)
       throw RegionError("The curve's " + point_name(index) + " is not on its triangle.");
+  // On a doubled face: the same point on the copy the cutter works on.
+  n.tri = canonical(own);
+  const auto& v = mesh().triangles[n.tri];
+  if (n.tri != own) {
+    const auto& o = mesh().triangles[own];
+    const std::array<double, 3> in_own = w;
+    for (int c = 0; c < 3; ++c)
+      for (int d = 0; d < 3; ++d)
+        if (v[static_cast<std::size_t>(c)] == o[static_cast<std::size_t>(d)])
+          w[static_cast<std::size_t>(c)] = in_own[static_cast<std::size_t>(d)];
+  }
   const int zeros = (w[0] <= kOnEdge) + (w[1] <= kOnEdge) + (w[2] <= kOnEdge);
   if (zeros >= 2) {
     const int c = w[0] >= w[1] && w[0] >= w[2] ? 0 : (w[1] >= w[2] ? 1 : 2);
@@ -81,8 +93,8 @@ Node Cutter::classify(const SurfaceHit& hit, std::size_t index) const {
     n.world = world_vertex(n.a) * (1 - n.t) + world_vertex(n.b) * n.t;
   } else {
     n.kind = Kind::face;
-    n.b1 = hit.b1;
-    n.b2 = hit.b2;
+    n.b1 = w[1];
+    n.b2 = w[2];
     n.world = world_vertex(v[0]) * w[0] + world_vertex(v[1]) * w[1] + world_vertex(v[2]) * w[2];
   }
   return n;
@@ -120,11 +132,9 @@ void Cutter::fan(std::uint32_t vertex, std::uint32_t start, std::vector<std::uin
     std::uint32_t t = start;
     int exit = exit0;
     for (int step = 0; step < 4096; ++step) {
-      const std::uint32_t n = neighbour(t, exit);
+      const auto [n, entered] = across(t, exit);
       if (n == kNone) break;
       if (n == start) return;  // round the whole fan
-      const auto& tv = mesh().triangles[t];
-      const int entered = edge_with(n, tv[static_cast<std::size_t>(exit)], tv[(exit + 1) % 3]);
       const int c = corner(n, vertex);
       if (entered < 0 || c < 0) break;
       out.push_back(n);
@@ -138,8 +148,12 @@ void Cutter::holders(const Node& node, std::vector<std::uint32_t>& out) const {
   if (node.kind == Kind::vertex) return fan(node.a, node.tri, out);
   out.assign(1, node.tri);
   if (node.kind == Kind::edge) {
-    const std::uint32_t n = neighbour(node.tri, node.edge);
-    if (n != kNone) out.push_back(n);
+    // Every face on the edge, at a non-manifold one too (which two the curve joins there is
+    // what it goes through).
+    std::vector<Across> p;
+    pages(node.tri, node.edge, p);
+    for (const Across& o : p)
+      out.push_back(o.tri);
   }
 }
 
@@ -181,7 +195,10 @@ void Cutter::place_segments() {
     if (e.nodes.empty()) {
       e.a = n.a;
       e.b = n.b;
-      e.tris = {n.tri, neighbour(n.tri, n.edge)};
+      std::vector<Across> p;
+      pages(n.tri, n.edge, p);
+      e.faces = static_cast<std::uint32_t>(p.size() + 1);
+      e.tris = {n.tri, p.size() == 1 ? p[0].tri : kNone};
     }
     e.nodes.push_back(id);
   }
@@ -191,6 +208,7 @@ void Cutter::place_segments() {
     e.barrier.assign(e.nodes.size() + 1, 0);
   }
   std::vector<std::uint32_t> ha, hb;
+  std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> used;  // non-manifold edges
   const std::size_t count = curve_.size();
   segments_.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
@@ -206,9 +224,16 @@ void Cutter::place_segments() {
       if (e.barrier.empty()) {
         e.a = std::min(v[static_cast<std::size_t>(edge)], v[(edge + 1) % 3]);
         e.b = std::max(v[static_cast<std::size_t>(edge)], v[(edge + 1) % 3]);
-        e.tris = {tri, neighbour(tri, edge)};
+        std::vector<Across> p;
+        pages(tri, edge, p);
+        e.faces = static_cast<std::uint32_t>(p.size() + 1);
+        e.tris = {tri, p.size() == 1 ? p[0].tri : kNone};
         e.barrier.assign(1, 0);
       }
+      if (e.faces > 2)
+        throw RegionError("The curve runs along an edge shared by " + std::to_string(e.faces) +
+                          " triangles (a non-manifold edge of the mesh) between its " + where +
+                          ": which side of the curve each of them lies on is not defined.");
       const auto place = [&](std::uint32_t id) -> std::size_t {
         const Node& n = nodes_[id];
         if (n.kind == Kind::vertex) return n.a == e.a ? 0 : e.nodes.size() + 1;
@@ -228,15 +253,37 @@ void Cutter::place_segments() {
     holders(a, ha);
     holders(b, hb);
     const auto it = std::find_first_of(ha.begin(), ha.end(), hb.begin(), hb.end());
-    if (it == ha.end())
+    if (it == ha.end()) {
+      // Joined through a vertex where sheets of the surface meet only at edges of three or
+      // more triangles?
+      for (const Node* n : {&a, &b}) {
+        if (n->kind != Kind::vertex) continue;
+        fan_all(n->a, n->tri, ha);
+        holders(n == &a ? b : a, hb);
+        if (std::find_first_of(ha.begin(), ha.end(), hb.begin(), hb.end()) != ha.end())
+          throw RegionError("The curve's " + where_node(n == &a ? ia : ib) +
+                            " lies on a mesh vertex where sheets of the surface meet at edges "
+                            "shared by three or more triangles, and the curve goes from one "
+                            "sheet to another there: which side of the curve each lies on is "
+                            "not defined.");
+      }
       throw RegionError("The curve's " + where +
                         " share no triangle: the curve is broken there (it crosses a hole or "
                         "leaves the mesh).");
+    }
+    for (const std::uint32_t id : {ia, ib})
+      if (const Node& n = nodes_[id]; n.kind == Kind::edge) {
+        const std::uint64_t key = edge_key(n.a, n.b);
+        if (edges_.at(key).faces <= 2) continue;
+        auto& tris = used[key];
+        if (std::find(tris.begin(), tris.end(), *it) == tris.end()) tris.push_back(*it);
+      }
     const std::uint32_t k = touch(*it);
     touched_[k].segments.push_back({ia, ib});
     segments_[i] =
         Segment{false, k, static_cast<std::uint32_t>(touched_[k].segments.size() - 1), nullptr, 0};
   }
+  pair_pages(used);
   for (auto& [key, e] : edges_)
     for (std::uint32_t t : e.tris)
       if (t != kNone) touch(t);
@@ -339,7 +386,7 @@ void Cutter::connect() {
   std::vector<std::pair<std::uint32_t, std::uint32_t>> to_whole;  // face, untouched triangle
   for (const Touched& T : touched_)
     for (int e = 0; e < 3; ++e) {
-      const std::uint32_t n = neighbour(T.tri, e);
+      const auto [n, ne] = across(T.tri, e);
       if (n == kNone) continue;
       const auto& faces = T.edge_faces[static_cast<std::size_t>(e)];
       const EdgeEntry* entry = T.entries[static_cast<std::size_t>(e)];
@@ -347,8 +394,7 @@ void Cutter::connect() {
         if (entry && entry->barrier[piece]) continue;
         if (!(label_[n] & kTouched)) {
           to_whole.push_back({faces[piece], n});
-        } else if (const std::uint32_t g = face_at(n, adjacency_->neighbour_edge(T.tri, e), piece);
-                   g != kNone) {
+        } else if (const std::uint32_t g = face_at(n, ne, piece); g != kNone) {
           sets.unite(faces[piece], g);
         }
       }
@@ -365,13 +411,13 @@ void Cutter::connect() {
         const std::uint32_t w = stack.back();
         stack.pop_back();
         for (int e = 0; e < 3; ++e) {
-          const std::uint32_t n = neighbour(w, e);
+          const auto [n, ne] = across(w, e);
           if (n == kNone) continue;
           if (label_[n] == 0) {
             label_[n] = region + 1;
             stack.push_back(n);
           } else if (label_[n] & kTouched) {
-            const std::uint32_t g = face_at(n, adjacency_->neighbour_edge(w, e), 0);
+            const std::uint32_t g = face_at(n, ne, 0);
             if (g != kNone) sets.unite(g, element);
           }
         }

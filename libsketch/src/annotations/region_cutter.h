@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Private to libsketch: the Cutter behind cut_region(). Reading the curve, placing its
-// segments, splitting and connecting are in region.cpp; choosing and measuring the side and
-// building the cut mesh in region_sides.cpp.
+// segments, splitting and connecting are in region.cpp; which face lies across an edge
+// (doubled faces and edges shared by three or more triangles), choosing and measuring the
+// side and building the cut mesh in region_sides.cpp.
 #pragma once
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "annotations/region_split.h"
+#include "annotations/surface_path_walk.h"
 #include "sketch/annotations/region.h"
 
 namespace sketch::region_detail {
@@ -58,6 +60,15 @@ struct EdgeEntry {
   std::vector<std::uint32_t> nodes;   ///< by t
   std::vector<std::uint8_t> barrier;  ///< per piece (nodes.size() + 1)
   std::array<std::uint32_t, 2> tris{kNone, kNone};
+  /// Distinct faces holding the edge (a doubled face counted once): more than 2 on a
+  /// non-manifold edge, whose tris are then the two the curve goes through.
+  std::uint32_t faces = 2;
+};
+
+/// A triangle across an edge, and the edge of it that is the same mesh edge.
+struct Across {
+  std::uint32_t tri = kNone;
+  int edge = -1;
 };
 
 struct Touched {
@@ -108,7 +119,6 @@ class Cutter {
   Cutter(const Scene& scene, const SurfacePath& path) : scene_(scene) { read_path(path); }
 
   Region run(const RegionSide& side, RegionDetail detail) {
-    adjacency_ = &scene_.adjacency(surface_);
     place_segments();
     split_touched();
     connect();
@@ -119,8 +129,9 @@ class Cutter {
 
  private:
   const TriangleMesh& mesh() const { return *mesh_; }
-  std::uint32_t neighbour(std::uint32_t tri, int edge) const {
-    return adjacency_->neighbour(tri, edge);
+  /// The corner of `tri` off its edge `edge`.
+  std::uint32_t apex(std::uint32_t tri, int edge) const {
+    return mesh().triangles[tri][static_cast<std::size_t>(edge + 2) % 3];
   }
   Vec3d world_vertex(std::uint32_t v) const {
     return placement_.apply_point(Vec3d(mesh().positions[v]));
@@ -140,6 +151,26 @@ class Cutter {
   }
 
   void read_path(const SurfacePath& path);
+  // region_sides.cpp: a doubled face (the same three vertices as another triangle, either
+  // winding) stands for the lowest-numbered of its copies, its canonical triangle; the cutter
+  // works on canonical triangles only.
+  std::uint32_t canonical(std::uint32_t tri) const;
+  /// The canonical triangle a copy stands for (itself when it is no known copy).
+  std::uint32_t canonical_of_copy(std::uint32_t tri) const;
+  void note_copy(std::uint32_t a, std::uint32_t b) const;
+  /// The distinct faces across edge `edge` of canonical `tri` (canonical, copies of `tri`
+  /// left out): none on a border, one on a manifold edge, more on a non-manifold one.
+  void pages(std::uint32_t tri, int edge, std::vector<Across>& out) const;
+  /// The face across, as the cutter joins them: the one face across, or at a non-manifold
+  /// edge the other of the two the curve goes through there (none if it does not).
+  Across across(std::uint32_t tri, int edge) const;
+  /// The triangles around a vertex reachable across every edge at it, non-manifold ones too.
+  void fan_all(std::uint32_t vertex, std::uint32_t start, std::vector<std::uint32_t>& out) const;
+  /// Pairs the two faces the curve goes through at each non-manifold edge it crosses.
+  /// `used`: per non-manifold edge the curve meets, the triangles of its segments there.
+  void pair_pages(const std::unordered_map<std::uint64_t, std::vector<std::uint32_t>>& used);
+  std::string where_node(std::uint32_t node) const;
+  std::string nonmanifold_note() const;
   Node classify(const SurfaceHit& hit, std::size_t index) const;
   std::uint32_t intern(Node node);
   void fan(std::uint32_t vertex, std::uint32_t start, std::vector<std::uint32_t>& out) const;
@@ -161,6 +192,15 @@ class Cutter {
   AffineTransform placement_;
   std::array<Vec3d, 3> area_map_;  ///< local edge cross product -> world (cofactor matrix)
   const MeshAdjacency* adjacency_ = nullptr;
+  mutable path_walk::OpenEdges open_edges_;
+  mutable std::unordered_map<std::uint32_t, std::uint32_t> copy_of_;  ///< copy -> lower copy
+  mutable std::vector<Across> scratch_;
+  /// Per non-manifold edge the curve crosses: the two faces it goes through.
+  std::unordered_map<std::uint64_t, std::array<std::uint32_t, 2>> pairs_;
+  /// The first non-manifold edge met whose faces were left apart: its faces and a point on it.
+  mutable std::uint32_t apart_faces_ = 0;
+  mutable Vec3d apart_at_;
+  std::vector<std::size_t> node_index_;  ///< per node: the first path point that is it
   std::vector<Node> nodes_;
   std::vector<std::uint32_t> curve_;      ///< node ids, the closing segment implied
   std::vector<std::size_t> curve_index_;  ///< the path point of each

@@ -150,30 +150,34 @@ double polyline_length(const std::vector<SurfaceHit>& points) {
   return total;
 }
 
-/// The crossing `h` (on an edge of its triangle) bound to the triangle across that edge, at
-/// the same place: a walk run backwards binds each crossing to the triangle it enters, a path
-/// to the one it leaves. Unchanged when there is no triangle across.
-SurfaceHit across(const Scene& scene, const SurfaceHit& h) {
+/// The crossing `h` (on an edge or a vertex of its triangle) bound to `into`, a triangle that
+/// holds the same edge or vertex, at the same place: a walk run backwards binds each crossing
+/// to the triangle it leaves, a path to the one it enters, which is the triangle the backward
+/// walk's next point is bound to (across a non-manifold edge too, or a copy of the triangle).
+/// Unchanged when `into` is its own triangle or does not hold the point.
+SurfaceHit rebound(const Scene& scene, const SurfaceHit& h, std::int64_t into) {
   const TriangleMesh& mesh = scene.mesh(h.surface);
-  const auto k = static_cast<std::uint32_t>(h.triangle);
+  if (into == h.triangle || into < 0 || static_cast<std::size_t>(into) >= mesh.triangle_count())
+    return h;
+  const auto& t = mesh.triangles[static_cast<std::size_t>(h.triangle)];
+  const auto& u = mesh.triangles[static_cast<std::size_t>(into)];
   const std::array<double, 3> w{1 - h.b1 - h.b2, h.b1, h.b2};
-  int corner = 0;  // the corner off the edge: the smallest weight
-  for (int c = 1; c < 3; ++c)
-    if (std::abs(w[c]) < std::abs(w[corner])) corner = c;
-  const int e = (corner + 1) % 3;
-  const std::uint32_t n = scene.adjacency(h.surface).neighbour(k, e);
-  if (n == MeshAdjacency::kNoTriangle) return h;
-  const auto& t = mesh.triangles[k];
-  const auto& u = mesh.triangles[n];
   std::array<double, 3> wn{0, 0, 0};
   for (int c = 0; c < 3; ++c) {
-    if (u[c] == t[e]) wn[c] = w[e];
-    if (u[c] == t[(e + 1) % 3]) wn[c] = w[(e + 1) % 3];
+    if (std::abs(w[c]) <= 1e-9) continue;  // off the edge or vertex: need not be in `into`
+    bool found = false;
+    for (int d = 0; d < 3; ++d)
+      if (u[d] == t[c]) {
+        wn[d] = w[c];
+        found = true;
+      }
+    if (!found) return h;
   }
   SurfaceHit g = h;
-  g.triangle = n;
-  g.b1 = wn[1];
-  g.b2 = wn[2];
+  g.triangle = into;
+  const double sum = wn[0] + wn[1] + wn[2];
+  g.b1 = wn[1] / sum;
+  g.b2 = wn[2] / sum;
   std::optional<SurfaceHit> placed = scene.reattach(g);
   if (!placed) return h;
   placed->t = 0;
@@ -204,7 +208,7 @@ std::optional<std::vector<SurfaceHit>> walk_shorter(const Scene& scene, const Su
   if (backward && (!forward || polyline_length(*backward) < polyline_length(*forward))) {
     std::vector<SurfaceHit> steps{a};
     for (std::size_t i = backward->size() - 1; i-- > 1;) {
-      const SurfaceHit h = across(scene, (*backward)[i]);
+      const SurfaceHit h = rebound(scene, (*backward)[i], (*backward)[i + 1].triangle);
       if (!(h.point == steps.back().point)) steps.push_back(h);
     }
     steps.push_back(b);

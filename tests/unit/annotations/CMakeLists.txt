@@ -7,6 +7,7 @@ add_executable(sketch_annotations_tests
   markups_test.cpp
   measurements_test.cpp
   mesh_adjacency_test.cpp
+  region_nonmanifold_test.cpp
   region_pipeline_test.cpp
   region_surfaces_test.cpp
   region_test.cpp

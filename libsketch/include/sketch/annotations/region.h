@@ -25,7 +25,9 @@ struct RegionSide {
 };
 
 /// A closed curve that does not bound a region: it is not closed, leaves the mesh, crosses
-/// itself, or does not separate the surface (it runs around a handle). The message says which.
+/// itself, or does not separate the surface (it runs around a handle), or it goes through an
+/// edge shared by three or more triangles in a way that leaves its sides undefined (along
+/// that edge, or through three of its triangles). The message says which, and where.
 struct RegionError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -54,6 +56,16 @@ struct Region {
   /// not mesh vertices. Unusable triangles (triangle_usable() false) are left out.
   CutMesh cut;
 };
+
+// Scans that are not clean manifolds. A doubled face (a triangle with the same three vertices
+// as another, in either winding) is the same surface as its lowest-numbered copy: both are on
+// the same side, in the triangle lists and in the cut mesh (a split copy gets the same pieces
+// in its own winding), but its area is counted once, in `area` and `complement_area`; curve
+// points and seeds may be bound to either copy. At an edge shared by three or more distinct
+// faces, the surface goes on across it only between the two faces the curve goes through
+// there; every other face on that edge (a fin, another sheet), and all of them at such an
+// edge the curve does not cross, are left apart there: a fin reached only through such an
+// edge belongs to neither side and is in neither area.
 
 /// What cut_region() builds besides the measures and the triangle lists. The cut mesh holds
 /// every triangle of the mesh, so it costs time and memory in proportion to the whole mesh;
