@@ -81,7 +81,11 @@ void StrokesPanel::refresh() {
     const DrawnStroke& s = strokes[i];
     const QString name =
         s.info.label.empty() ? tr("Stroke %1").arg(i + 1) : QString::fromStdString(s.info.label);
-    list_->item(i)->setText(tr("%1 — length %2").arg(name).arg(s.length(), 0, 'g', 4));
+    const QString unit = QString::fromStdString(session_.document().unit);
+    list_->item(i)->setText(tr("%1 — length %2%3")
+                                .arg(name)
+                                .arg(s.length(), 0, 'g', 4)
+                                .arg(unit.isEmpty() ? QString() : " " + unit));
     list_->item(i)->setForeground(to_qcolor(s.color));
   }
   list_->setCurrentRow(std::min(row, list_->count() - 1));

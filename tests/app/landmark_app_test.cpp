@@ -3,6 +3,7 @@
 // key events under a virtual X server: a template walked through (place, skip, place again,
 // reorder), a landmark dragged over the surface, lines, angles, erasing, closing a stroke; and
 // every step undone and redone, giving back the document's JSON byte for byte.
+#include <QAction>
 #include <QApplication>
 #include <QLabel>
 #include <QLineEdit>
@@ -29,6 +30,7 @@
 #include "session.h"
 #include "sketch/annotations/measurements.h"
 #include "sketch/document/document.h"
+#include "strokes_panel.h"
 
 using namespace sketch;
 using namespace sketch::gui;
@@ -299,6 +301,15 @@ class LandmarkAppTest : public QObject {
     QVERIFY2(rows[0].area && *rows[0].area > 0.05, rows[0].note.c_str());
     QVERIFY(!w->close_selected());  // closed already: a message, nothing changes
     QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(states.back()));
+    // Edit › Length unit › micrometres: the document's unit, shown with the stroke's length.
+    QAction* um = nullptr;
+    for (QAction* a : w->findChildren<QAction*>())
+      if (a->text() == "micrometres (um)") um = a;
+    QVERIFY(um);
+    um->trigger();
+    states.push_back(json_of(session));
+    QCOMPARE(QString::fromStdString(session.document().unit), QString("um"));
+    QVERIFY(w->strokes_panel().findChild<QListWidget*>()->item(0)->text().endsWith(" um"));
     check_undo_redo(session, states);
   }
 };
