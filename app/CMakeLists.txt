@@ -53,6 +53,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersModeling FiltersSources)
 add_library(sketch_gui STATIC
   gui/annotation_commands.cpp
+  gui/annotation_import.cpp
   gui/annotations_panel.cpp
   gui/camera_controller.cpp
   gui/document_commands.cpp

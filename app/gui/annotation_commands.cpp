@@ -75,6 +75,18 @@ void RenameCategoryCommand::undo() {
   session_.rename_category(to_, from_);
 }
 
+ImportCommand::ImportCommand(Session& session, ImportedParts after, const QString& what)
+    : session_(session), before_(session.imported_parts()), after_(std::move(after)) {
+  setText(what);
+}
+
+void ImportCommand::redo() {
+  session_.set_imported_parts(after_);
+}
+void ImportCommand::undo() {
+  session_.set_imported_parts(before_);
+}
+
 UnitCommand::UnitCommand(Session& session, std::string unit)
     : session_(session), before_(session.document().unit), after_(std::move(unit)) {
   setText(QObject::tr("Set unit to %1").arg(QString::fromStdString(after_)));

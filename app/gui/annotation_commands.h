@@ -71,6 +71,18 @@ class RenameCategoryCommand : public QUndoCommand {
   std::string from_, to_;
 };
 
+/// An import: the curves, markups, categories, next id and unit before and after.
+class ImportCommand : public QUndoCommand {
+ public:
+  ImportCommand(Session& session, ImportedParts after, const QString& what);
+  void redo() override;
+  void undo() override;
+
+ private:
+  Session& session_;
+  ImportedParts before_, after_;
+};
+
 class UnitCommand : public QUndoCommand {
  public:
   UnitCommand(Session& session, std::string unit);

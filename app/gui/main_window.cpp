@@ -20,6 +20,7 @@
 #include <QTreeWidget>
 
 #include "annotation_commands.h"
+#include "annotation_import.h"
 #include "annotations_panel.h"
 #include "document_commands.h"
 #include "document_files.h"
@@ -174,6 +175,11 @@ void MainWindow::build_menus() {
   file->addSeparator();
   file->addAction(tr("&Save"), files_, &DocumentFiles::save, QKeySequence::Save);
   file->addAction(tr("Save &as…"), files_, &DocumentFiles::save_as, QKeySequence::SaveAs);
+  auto* importer = new AnnotationImport(*session_, this);
+  connect(importer, &AnnotationImport::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 8000); });
+  file->addAction(tr("&Import annotations…"), importer, &AnnotationImport::import_dialog,
+                  QKeySequence(Qt::CTRL | Qt::Key_I));
   file->addAction(tr("&Export curves…"), files_, &DocumentFiles::export_curves,
                   QKeySequence(Qt::CTRL | Qt::Key_E));
   file->addAction(tr("Save screens&hot…"), this, [this] {

@@ -127,6 +127,20 @@ void Session::set_unit(std::string unit) {
   emit strokes_changed();
 }
 
+ImportedParts Session::imported_parts() const {
+  return {document_.curves, document_.markups, document_.categories, document_.next_id,
+          document_.unit};
+}
+
+void Session::set_imported_parts(ImportedParts parts) {
+  document_.curves = std::move(parts.curves);
+  document_.markups = std::move(parts.markups);
+  document_.categories = std::move(parts.categories);
+  document_.next_id = parts.next_id;
+  document_.unit = std::move(parts.unit);
+  emit strokes_changed();
+}
+
 void Session::set_planes(std::vector<DocumentPlane> planes) {
   document_.planes = std::move(planes);
   active_plane =

@@ -18,6 +18,16 @@
 
 namespace sketch::gui {
 
+/// What importing annotations changes in a document: its curves, markups, categories, next id
+/// and unit (an import adds no strokes, meshes or planes).
+struct ImportedParts {
+  std::vector<SurfaceCurve> curves;
+  std::vector<Markup> markups;
+  std::vector<Category> categories;
+  int next_id = 1;
+  std::string unit;
+};
+
 class Session : public QObject {
   Q_OBJECT
  public:
@@ -69,6 +79,8 @@ class Session : public QObject {
   /// rename_category() of sketch/document/document.h (throws std::invalid_argument as it does).
   void rename_category(const std::string& from, const std::string& to);
   void set_unit(std::string unit);
+  ImportedParts imported_parts() const;
+  void set_imported_parts(ImportedParts parts);
   void set_planes(std::vector<DocumentPlane> planes);
   void add_scan(LoadedScan scan, DocumentMesh mesh);
   void remove_last_scan();

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Annotating in the app with real mouse events under a virtual X server: a stroke whose ends
 // meet closes and bounds a region; undo and redo give back identical documents.
+#include <QAction>
 #include <QApplication>
 #include <QMouseEvent>
 #include <QSignalSpy>
@@ -8,8 +9,10 @@
 #include <QTest>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
+#include "annotation_import.h"
 #include "app_test_input.h"
 #include "app_test_support.h"
 #include "app_test_window.h"
@@ -85,6 +88,52 @@ class AnnotationAppTest : public QObject {
     QCOMPARE(QString::fromStdString(json_of(w->session())), QString::fromStdString(before));
     w->session().undo_stack()->redo();
     QCOMPARE(QString::fromStdString(json_of(w->session())), QString::fromStdString(after));
+  }
+
+  void importingSlicerMarkupsSnapsFlagsAndUndoes() {
+    auto w = open_sphere();
+    Session& session = w->session();
+    const QString path = dir_.path() + "/points.mrk.json";
+    std::ofstream(path.toStdString())
+        << R"({"markups": [{"type": "Fiducial", "coordinateSystem": "LPS", "controlPoints": [
+             {"label": "near", "position": [0, 0, 1.01]},
+             {"label": "far", "position": [0, 0, 1.5]}]}]})";
+    const std::string before = json_of(session);
+    qputenv("SKETCH3D_NO_DIALOGS", "1");  // ctest sets it too
+    qputenv("SKETCH3D_IMPORT", path.toUtf8());
+    QAction* import = nullptr;
+    for (QAction* a : w->findChildren<QAction*>())
+      if (a->text() == "&Import annotations…") import = a;
+    QVERIFY(import);
+    import->trigger();
+    const auto& markups = session.document().markups;
+    QCOMPARE(markups.size(), std::size_t{1});
+    QCOMPARE(markups[0].points.size(), std::size_t{2});
+    // The near point is snapped onto the sphere; the far one keeps its place, unbound.
+    const SurfaceHit& near = *markups[0].points[0].position;
+    QCOMPARE(near.surface, 0);
+    QVERIFY(std::abs(length(near.point) - 1) < 2e-3);
+    const SurfaceHit& far = *markups[0].points[1].position;
+    QCOMPARE(far.surface, kViewPlane);
+    QCOMPARE(far.point.z, 1.5);
+    auto* importer = w->findChild<AnnotationImport*>();
+    QVERIFY2(importer->last_summary().startsWith("1 annotation, 2 points: 2 snapped"),
+             qPrintable(importer->last_summary()));
+    QVERIFY(importer->last_summary().contains("1 flagged"));
+    QVERIFY(importer->last_summary().contains("\"far\""));
+    const std::string after = json_of(session);
+    session.undo_stack()->undo();
+    QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(before));
+    session.undo_stack()->redo();
+    QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(after));
+
+    // A broken file: a message naming it, and the document as it was.
+    const QString bad = dir_.path() + "/bad.mrk.json";
+    std::ofstream(bad.toStdString()) << R"({"markups": [{"type": "Fiducial", "controlPoints": [)";
+    const int steps = session.undo_stack()->count();
+    QVERIFY(!importer->import_file(bad));
+    QCOMPARE(session.undo_stack()->count(), steps);
+    QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(after));
   }
 
   void aLoopWithAGapStaysOpen() {
