@@ -71,6 +71,7 @@ add_library(sketch_gui STATIC
   gui/recovery_files.cpp
   gui/recovery_prompt.cpp
   gui/region_actors.cpp
+  gui/region_files.cpp
   gui/replay.cpp
   gui/scan_jobs.cpp
   gui/scan_loading.cpp

@@ -3,6 +3,7 @@
 
 #include <QColorDialog>
 #include <QComboBox>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -17,6 +18,7 @@
 #include <stdexcept>
 
 #include "annotation_commands.h"
+#include "region_files.h"
 #include "session.h"
 
 namespace sketch::gui {
@@ -73,7 +75,8 @@ AnnotationsPanel::AnnotationsPanel(Session& session, QWidget* parent)
       category_(new QComboBox),
       add_(new QPushButton(tr("Add category…"))),
       rename_(new QPushButton(tr("Rename…"))),
-      colour_(new QPushButton(tr("Colour…"))) {
+      colour_(new QPushButton(tr("Colour…"))),
+      export_region_(new QPushButton(tr("Export region…"))) {
   setObjectName("annotations_panel");
   auto* body = new QWidget;
   auto* layout = new QVBoxLayout(body);
@@ -99,6 +102,9 @@ AnnotationsPanel::AnnotationsPanel(Session& session, QWidget* parent)
   tags_->setPlaceholderText(tr("comma, separated"));
   form->addRow(tr("Tags"), tags_);
   layout->addLayout(form);
+  export_region_->setToolTip(
+      tr("Write the patch the selected closed curve bounds as a mesh (PLY, VTP or OBJ)"));
+  layout->addWidget(export_region_);
   setWidget(body);
 
   connect(filter_, &QLineEdit::textChanged, this, &AnnotationsPanel::refresh);
@@ -139,8 +145,24 @@ AnnotationsPanel::AnnotationsPanel(Session& session, QWidget* parent)
     session_.undo_stack()->push(new CategoriesCommand(
         session_, after, tr("Colour of category \"%1\"").arg(QString::fromStdString(name))));
   });
+  connect(export_region_, &QPushButton::clicked, this, &AnnotationsPanel::export_region_dialog);
   connect(&session_, &Session::strokes_changed, this, &AnnotationsPanel::refresh);
   refresh();
+}
+
+void AnnotationsPanel::export_region_dialog() {
+  const int id = selected_id();
+  if (!id) return;
+  const QString path = qEnvironmentVariableIsSet("SKETCH3D_NO_DIALOGS")
+                           ? qEnvironmentVariable("SKETCH3D_REGION_OUT")
+                           : QFileDialog::getSaveFileName(
+                                 this, tr("Export region"), QString("region_%1.ply").arg(id),
+                                 tr("PLY (*.ply);;VTK PolyData (*.vtp);;Wavefront OBJ "
+                                    "(*.obj)"));
+  if (path.isEmpty()) return;
+  QString text;
+  export_region_of(session_, id, path, &text);
+  emit message(text);
 }
 
 void AnnotationsPanel::refresh() {

@@ -46,6 +46,9 @@ class AnnotationsPanel : public QDockWidget {
   bool set_annotation_category(int id, const std::string& category);
   bool set_annotation_text(int id, const std::string& label, const std::string& description,
                            const std::string& tags);
+  /// Export region…: the selected closed annotation's region alone, to a file asked for
+  /// (without dialogs, SKETCH3D_NO_DIALOGS: SKETCH3D_REGION_OUT).
+  void export_region_dialog();
 
  signals:
   void message(const QString& text);
@@ -61,7 +64,7 @@ class AnnotationsPanel : public QDockWidget {
   QTreeWidget* tree_;
   QLineEdit *label_, *description_, *tags_;
   QComboBox* category_;
-  QPushButton *add_, *rename_, *colour_;
+  QPushButton *add_, *rename_, *colour_, *export_region_;
   bool refreshing_ = false;
 };
 

@@ -69,14 +69,16 @@ Color region_color(const Document& document, const AnnotationInfo& info, const C
   return {own.r + (1 - own.r) * k, own.g + (1 - own.g) * k, own.b + (1 - own.b) * k};
 }
 
-std::vector<RegionSource> region_sources(const Document& document, const Scene& scene) {
+std::vector<RegionSource> region_sources(const Document& document, const Scene& scene,
+                                         bool hidden_too) {
   std::vector<RegionSource> out;
   for (const DrawnStroke& s : document.strokes)
-    if (s.closed && s.paths.size() == 1 && document.shown(s.info) && on_mesh(s.paths[0], scene))
+    if (s.closed && s.paths.size() == 1 && (hidden_too || document.shown(s.info)) &&
+        on_mesh(s.paths[0], scene))
       out.push_back({s.info.id, &s.paths[0], s.region.value_or(RegionSide{}),
                      region_color(document, s.info, s.color)});
   for (const SurfaceCurve& c : document.curves)
-    if (document.shown(c.info) && on_mesh(c.path, scene))
+    if ((hidden_too || document.shown(c.info)) && on_mesh(c.path, scene))
       out.push_back({c.info.id, &c.path, c.region.value_or(RegionSide{}),
                      region_color(document, c.info, c.color)});
   return out;

@@ -39,7 +39,9 @@ struct RegionSource {
   RegionSide side;
   Color color;  ///< the fill colour
 };
-std::vector<RegionSource> region_sources(const Document& document, const Scene& scene);
+/// Of shown categories only, unless `hidden_too`.
+std::vector<RegionSource> region_sources(const Document& document, const Scene& scene,
+                                         bool hidden_too = false);
 
 /// The fill colour of an annotation: its category's colour, else its own colour lightened.
 Color region_color(const Document& document, const AnnotationInfo& info, const Color& own);

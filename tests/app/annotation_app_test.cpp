@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "annotation_import.h"
+#include "annotations_panel.h"
 #include "app_test_input.h"
 #include "app_test_support.h"
 #include "app_test_window.h"
@@ -21,6 +22,7 @@
 #include "session.h"
 #include "sketch/annotations/measurements.h"
 #include "sketch/document/document.h"
+#include "sketch/mesh/ply_file.h"
 
 using namespace sketch;
 using namespace sketch::gui;
@@ -81,6 +83,24 @@ class AnnotationAppTest : public QObject {
     // The patch of the unit sphere facing the camera: more than nothing, less than half.
     QVERIFY(*rows[0].area > 0.05 && *rows[0].area < 2 * std::numbers::pi);
     const std::string after = json_of(w->session());
+
+    // Export region… writes the patch alone; its area is the measured one.
+    const QString region_file = dir_.path() + "/region.ply";
+    qputenv("SKETCH3D_NO_DIALOGS", "1");
+    qputenv("SKETCH3D_REGION_OUT", region_file.toUtf8());
+    w->annotations_panel().select_id(1);
+    w->annotations_panel().export_region_dialog();
+    const TriangleMesh patch = read_ply_file(region_file.toStdString());
+    QVERIFY(patch.triangle_count() > 10);
+    double patch_area = 0;
+    for (const auto& t : patch.triangles) {
+      const Vec3d a = patch.world_position(t[0]), b = patch.world_position(t[1]),
+                  c = patch.world_position(t[2]);
+      patch_area += 0.5 * length(cross(b - a, c - a));
+    }
+    QVERIFY2(std::abs(patch_area - *rows[0].area) < 1e-6 * *rows[0].area,
+             qPrintable(QString("%1 vs %2").arg(patch_area).arg(*rows[0].area)));
+    QCOMPARE(QString::fromStdString(json_of(w->session())), QString::fromStdString(after));
 
     // Undo gives back the document as it was, byte for byte (the id goes back too); redo
     // gives back the closed stroke with the same id.
