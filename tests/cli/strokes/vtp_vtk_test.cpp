@@ -38,7 +38,7 @@ TEST(VtpExport, LoadsInVtkXmlPolyDataReader) {
     s.camera = c;
     for (int i = 0; i < 300; ++i)
       s.samples.push_back(
-          {50 + i, 150 + 40 * std::sin(i * 0.03 + k), 0.2 + i / 400.0, 0, 0, 0.001 * i});
+          {50.0 + i, 150 + 40 * std::sin(i * 0.03 + k), 0.2 + i / 400.0, 0, 0, 0.001 * i});
     DrawnStroke d = draw_stroke(scene, s);
     d.info.label = k ? "second <&> stroke" : "first";
     doc.strokes.push_back(std::move(d));
