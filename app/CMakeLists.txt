@@ -56,6 +56,7 @@ add_library(sketch_gui STATIC
   gui/annotation_import.cpp
   gui/annotations_panel.cpp
   gui/camera_controller.cpp
+  gui/closed_curves.cpp
   gui/document_commands.cpp
   gui/document_files.cpp
   gui/landmark_tool.cpp

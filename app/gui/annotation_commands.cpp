@@ -37,6 +37,20 @@ bool MarkupCommand::mergeWith(const QUndoCommand* other) {
   return true;
 }
 
+CurveCommand::CurveCommand(Session& session, SurfaceCurve after, const QString& what)
+    : session_(session), after_(std::move(after)) {
+  for (const SurfaceCurve& c : session.document().curves)
+    if (c.info.id == after_.info.id) before_ = c;
+  setText(what);
+}
+
+void CurveCommand::redo() {
+  session_.replace_curve(after_.info.id, after_);
+}
+void CurveCommand::undo() {
+  session_.replace_curve(before_.info.id, before_);
+}
+
 InfoCommand::InfoCommand(Session& session, AnnotationInfo after, const QString& what)
     : session_(session), after_(std::move(after)) {
   if (const AnnotationInfo* info = session.document().annotation(after_.id)) before_ = *info;

@@ -35,6 +35,18 @@ class MarkupCommand : public QUndoCommand {
   int drag_;
 };
 
+/// A curve without samples (imported, computed) before and after: closing it, its region side.
+class CurveCommand : public QUndoCommand {
+ public:
+  CurveCommand(Session& session, SurfaceCurve after, const QString& what);
+  void redo() override;
+  void undo() override;
+
+ private:
+  Session& session_;
+  SurfaceCurve before_, after_;
+};
+
 /// The label, category, description and tags of one annotation of any kind.
 class InfoCommand : public QUndoCommand {
  public:

@@ -22,6 +22,7 @@
 #include "annotation_commands.h"
 #include "annotation_import.h"
 #include "annotations_panel.h"
+#include "closed_curves.h"
 #include "document_commands.h"
 #include "document_files.h"
 #include "landmark_tool.h"
@@ -62,6 +63,9 @@ MainWindow::MainWindow()
   landmark_tool_ = new LandmarkTool(*session_, *view_, this);
   landmarks_panel_ = new LandmarksPanel(*landmark_tool_, this);
   annotations_panel_ = new AnnotationsPanel(*session_, this);
+  closed_curves_ = new ClosedCurves(*session_, this);
+  connect(closed_curves_, &ClosedCurves::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   addDockWidget(Qt::RightDockWidgetArea, strokes_panel_);
   addDockWidget(Qt::RightDockWidgetArea, plane_panel_);
   tabifyDockWidget(plane_panel_, landmarks_panel_);
@@ -207,6 +211,12 @@ void MainWindow::build_menus() {
       QKeySequence::Delete);
   edit->addAction(
       tr("C&lose curve"), this, [this] { close_selected(); }, QKeySequence(Qt::Key_C));
+  edit->addAction(
+      tr("Region &side from a click"), this,
+      [this] {
+        if (closed_curves_->choose_side(selected_annotation())) set_mode(ToolMode::select);
+      },
+      QKeySequence(Qt::Key_R));
   QMenu* unit = edit->addMenu(tr("Length &unit"));
   auto* units = new QActionGroup(this);
   const std::pair<QString, const char*> unit_names[] = {
@@ -437,6 +447,11 @@ void MainWindow::on_picked(double x, double y, ToolMode mode) {
     session_->undo_stack()->push(new DeleteStrokeCommand(*session_, *stroke));
     return;
   }
+  if (closed_curves_->choosing_side()) {
+    const auto hit = session_->scene().intersect(cam.ray(x, y), SurfaceFilter::meshes_only());
+    closed_curves_->pick(hit ? &*hit : nullptr);
+    return;
+  }
   strokes_panel_->select(stroke);
   plane_panel_->set_picked(session_->scene().intersect(cam.ray(x, y)));
   on_strokes_changed();
@@ -463,21 +478,14 @@ bool MainWindow::erase_point(double x, double y) {
   return true;
 }
 
-bool MainWindow::close_selected() {
+int MainWindow::selected_annotation() const {
+  if (const int id = annotations_panel_->selected_id()) return id;
   const auto sel = strokes_panel_->selected();
-  if (!sel) {
-    statusBar()->showMessage(tr("Select a stroke to close"), 4000);
-    return false;
-  }
-  DrawnStroke s = session_->document().strokes[*sel];
-  try {
-    close_stroke(s, session_->scene());
-  } catch (const std::exception& e) {
-    statusBar()->showMessage(tr("Cannot close the stroke: %1").arg(e.what()), 6000);
-    return false;
-  }
-  session_->undo_stack()->push(new EditStrokeCommand(*session_, *sel, s, tr("Close")));
-  return true;
+  return sel ? session_->document().strokes[*sel].info.id : 0;
+}
+
+bool MainWindow::close_selected() {
+  return closed_curves_->close(selected_annotation());
 }
 
 void MainWindow::on_camera_moved() {

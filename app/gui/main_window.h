@@ -27,6 +27,7 @@ class TabletInput;
 class LandmarkTool;
 class LandmarksPanel;
 class AnnotationsPanel;
+class ClosedCurves;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -44,9 +45,13 @@ class MainWindow : public QMainWindow {
   LandmarkTool& landmark_tool() { return *landmark_tool_; }
   LandmarksPanel& landmarks_panel() { return *landmarks_panel_; }
   AnnotationsPanel& annotations_panel() { return *annotations_panel_; }
-  /// Edit › Close curve: closes the selected stroke on the surface (undoable); false, with a
-  /// message saying why, when it cannot.
+  /// The annotation selected in the Annotations panel, else the stroke selected in the Strokes
+  /// panel: its id, or 0.
+  int selected_annotation() const;
+  /// Edit › Close curve: closes the selected stroke or curve on the surface (undoable); false,
+  /// with a message saying why, when it cannot.
   bool close_selected();
+  ClosedCurves& closed_curves() { return *closed_curves_; }
   /// Where pen input comes from (the Input menu): Qt tablet events, a raw HID tablet, replays.
   TabletInput& tablet_input() { return *tablet_input_; }
 
@@ -88,6 +93,7 @@ class MainWindow : public QMainWindow {
   LandmarkTool* landmark_tool_;
   LandmarksPanel* landmarks_panel_;
   AnnotationsPanel* annotations_panel_;
+  ClosedCurves* closed_curves_;
   std::unique_ptr<PlaneGizmo> gizmo_;
   TabletInput* tablet_input_;
   StrokeStyle style_ = StrokeStyle::tube;

@@ -104,6 +104,12 @@ void Session::put_markup(int id, std::optional<Markup> markup) {
   emit strokes_changed();
 }
 
+void Session::replace_curve(int id, SurfaceCurve curve) {
+  for (SurfaceCurve& c : document_.curves)
+    if (c.info.id == id) c = std::move(curve);
+  emit strokes_changed();
+}
+
 void Session::set_info(int id, const AnnotationInfo& info) {
   if (AnnotationInfo* target = document_.annotation(id)) {
     *target = info;

@@ -73,6 +73,8 @@ class Session : public QObject {
   /// Replaces the markup with `markup`'s id, or adds it (in id order); nullopt removes the
   /// markup `id`.
   void put_markup(int id, std::optional<Markup> markup);
+  /// Replaces the curve with that id (nothing when none has it).
+  void replace_curve(int id, SurfaceCurve curve);
   /// Replaces the label, category, description and tags of annotation `id` (of any kind).
   void set_info(int id, const AnnotationInfo& info);
   void set_categories(std::vector<Category> categories);

@@ -4,6 +4,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QMouseEvent>
+#include <QPointF>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -17,6 +18,7 @@
 #include "app_test_input.h"
 #include "app_test_support.h"
 #include "app_test_window.h"
+#include "closed_curves.h"
 #include "document_files.h"
 #include "main_window.h"
 #include "session.h"
@@ -102,6 +104,30 @@ class AnnotationAppTest : public QObject {
              qPrintable(QString("%1 vs %2").arg(patch_area).arg(*rows[0].area)));
     QCOMPARE(QString::fromStdString(json_of(w->session())), QString::fromStdString(after));
 
+    // Edit › Region side (R), then a click outside the loop: the region is the other side.
+    QApplication::setActiveWindow(w.get());
+    QTest::keyClick(w.get(), Qt::Key_R);
+    QCOMPARE(w->view().mode(), ToolMode::select);
+    QVERIFY(w->closed_curves().choosing_side());
+    testing::click(&w->view(), QPointF(0.5 * w->view().width(), 0.75 * w->view().height()));
+    QVERIFY(strokes[0].region && strokes[0].region->seed);
+    const auto other = measure_document(w->session().document(), &w->session().scene());
+    QVERIFY2(other[0].area.has_value(), other[0].note.c_str());
+    // The two sides make the whole sphere (its tessellation's area, a little under 4 pi).
+    const TriangleMesh& sphere = *w->session().scans()[0].mesh;
+    double sphere_area = 0;
+    for (const auto& t : sphere.triangles) {
+      const Vec3d a = sphere.world_position(t[0]), b = sphere.world_position(t[1]),
+                  c = sphere.world_position(t[2]);
+      sphere_area += 0.5 * length(cross(b - a, c - a));
+    }
+    QVERIFY(*other[0].area > 2 * std::numbers::pi);
+    QVERIFY2(std::abs(*other[0].area + *rows[0].area - sphere_area) < 1e-6 * sphere_area,
+             qPrintable(
+                 QString("%1 + %2 vs %3").arg(*other[0].area).arg(*rows[0].area).arg(sphere_area)));
+    w->session().undo_stack()->undo();
+    QCOMPARE(QString::fromStdString(json_of(w->session())), QString::fromStdString(after));
+
     // Undo gives back the document as it was, byte for byte (the id goes back too); redo
     // gives back the closed stroke with the same id.
     w->session().undo_stack()->undo();
@@ -154,6 +180,34 @@ class AnnotationAppTest : public QObject {
     QVERIFY(!importer->import_file(bad));
     QCOMPARE(session.undo_stack()->count(), steps);
     QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(after));
+  }
+
+  void anImportedCurveCloses() {
+    auto w = open_sphere();
+    Session& session = w->session();
+    const QString path = dir_.path() + "/curve.mrk.json";
+    std::ofstream(path.toStdString())
+        << R"({"markups": [{"type": "Curve", "coordinateSystem": "LPS", "controlPoints": [
+             {"position": [0.3, 0, 0.954]}, {"position": [0, 0.3, 0.954]},
+             {"position": [-0.3, 0, 0.954]}, {"position": [0, -0.3, 0.954]}]}]})";
+    QVERIFY(w->findChild<AnnotationImport*>()->import_file(path));
+    QCOMPARE(session.document().curves.size(), std::size_t{1});
+    QVERIFY(!session.document().curves[0].path.closed);
+    const std::string open = json_of(session);
+    const int id = session.document().curves[0].info.id;
+    w->annotations_panel().select_id(id);
+    QCOMPARE(w->selected_annotation(), id);
+    QApplication::setActiveWindow(w.get());
+    QTest::keyClick(w.get(), Qt::Key_C);
+    const SurfaceCurve& c = session.document().curves[0];
+    QVERIFY(c.path.closed);
+    const auto rows = measure_document(session.document(), &session.scene());
+    QCOMPARE(QString::fromStdString(rows[0].kind), QString("closed"));
+    // The cap inside the four points, about the square they span on the sphere.
+    QVERIFY2(rows[0].area && *rows[0].area > 0.15 && *rows[0].area < 0.3, rows[0].note.c_str());
+    QVERIFY(!w->close_selected());  // closed already
+    session.undo_stack()->undo();
+    QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(open));
   }
 
   void aLoopWithAGapStaysOpen() {
