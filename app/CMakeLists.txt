@@ -21,11 +21,15 @@ add_library(sketch_hidapi STATIC common/hidapi_device.cpp)
 target_include_directories(sketch_hidapi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sketch_hidapi PUBLIC sketch::sketch PRIVATE PkgConfig::HIDAPI)
 
+# Exact geodesics (CGAL, GPL): `sketch3d-cli geodesic`.
+add_subdirectory(geodesic)
+
 add_executable(sketch3d-cli
   cli/main.cpp
   cli/arguments.cpp
   cli/export_command.cpp
   cli/fit_command.cpp
+  cli/geodesic_command.cpp
   cli/info_command.cpp
   cli/measure_command.cpp
   cli/hid_command.cpp
@@ -36,7 +40,7 @@ add_executable(sketch3d-cli
   cli/raycast_command.cpp
   cli/region_command.cpp
 )
-target_link_libraries(sketch3d-cli PRIVATE sketch_vtk sketch_hidapi)
+target_link_libraries(sketch3d-cli PRIVATE sketch_vtk sketch_hidapi sketch_geodesic)
 install(TARGETS sketch3d-cli RUNTIME DESTINATION bin)
 
 # `sketch3d-cli bench` and `bench-mesh`: the side-by-side benchmark against Embree, CGAL and VTK.

@@ -25,6 +25,7 @@ if(SKETCH_BUILD_APP)
   add_subdirectory(vtk)
   add_subdirectory(cli/strokes)
   add_subdirectory(cli/annotations)
+  add_subdirectory(geodesic)
   # The source tree's own checks (format, clang-tidy, licences) run with the full build.
   add_subdirectory(lint)
 endif()

@@ -19,6 +19,8 @@ int run_export(const std::vector<std::string>& args);
 int run_measure(const std::vector<std::string>& args);
 int run_region(const std::vector<std::string>& args);
 int run_import(const std::vector<std::string>& args);  // Slicer markups, MeshLab PickPoints
+// Exact shortest paths on a mesh (app/geodesic, docs/geodesics.md).
+int run_geodesic(const std::vector<std::string>& args);
 // Defined in app/bench, present when built with SKETCH_BUILD_BENCH (SKETCH_HAVE_BENCH).
 int run_bench(const std::vector<std::string>& args);
 int run_bench_mesh(const std::vector<std::string>& args);

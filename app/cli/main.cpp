@@ -49,6 +49,9 @@ constexpr const char* kUsage =
     "  import DOC [--mesh M]... --from F.mrk.json|F.pp [--max-distance D] --out DOC2\n"
     "      3D Slicer markups or MeshLab picked points snapped onto the meshes; residuals on "
     "stderr\n"
+    "  geodesic --mesh M --from \"x y z\" --to \"x y z\" [--via \"x y z\"]... [--out F.csv|F.vtp]\n"
+    "      the exact shortest path over the mesh between the points snapped onto it\n"
+    "      (index,x,y,z,triangle,b1,b2 per point); the last line on stdout is 'length L'\n"
 #ifdef SKETCH_HAVE_BENCH
     "  bench --mesh M [--rays R | --kind stroke|mixed|random --count N] [--engines a,b,...]\n"
     "        [--threads T] [--build-threads B] [--reps K] [--edge-rays E] [--json]\n"
@@ -80,6 +83,7 @@ int main(int argc, char** argv) {
     if (command == "measure") return sketch::cli::run_measure(args);
     if (command == "region") return sketch::cli::run_region(args);
     if (command == "import") return sketch::cli::run_import(args);
+    if (command == "geodesic") return sketch::cli::run_geodesic(args);
 #ifdef SKETCH_HAVE_BENCH
     if (command == "bench") return sketch::cli::run_bench(args);
     if (command == "bench-mesh") return sketch::cli::run_bench_mesh(args);
