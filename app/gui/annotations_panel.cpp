@@ -311,32 +311,28 @@ bool AnnotationsPanel::rename_category(const std::string& from, const std::strin
   return true;
 }
 
-bool AnnotationsPanel::set_category_shown(const std::string& name, bool shown) {
+bool AnnotationsPanel::set_category_flag(const std::string& name, bool Category::*flag, bool value,
+                                         const QString& what) {
   std::vector<Category> after = session_.document().categories;
   for (Category& c : after)
     if (c.name == name) {
-      if (c.visible == shown) return true;
-      c.visible = shown;
-      session_.undo_stack()->push(new CategoriesCommand(
-          session_, after,
-          (shown ? tr("Show \"%1\"") : tr("Hide \"%1\"")).arg(QString::fromStdString(name))));
+      if (c.*flag == value) return true;
+      c.*flag = value;
+      session_.undo_stack()->push(
+          new CategoriesCommand(session_, after, what.arg(QString::fromStdString(name))));
       return true;
     }
   return false;
 }
 
+bool AnnotationsPanel::set_category_shown(const std::string& name, bool shown) {
+  return set_category_flag(name, &Category::visible, shown,
+                           shown ? tr("Show \"%1\"") : tr("Hide \"%1\""));
+}
+
 bool AnnotationsPanel::set_category_locked(const std::string& name, bool locked) {
-  std::vector<Category> after = session_.document().categories;
-  for (Category& c : after)
-    if (c.name == name) {
-      if (c.locked == locked) return true;
-      c.locked = locked;
-      session_.undo_stack()->push(new CategoriesCommand(
-          session_, after,
-          (locked ? tr("Lock \"%1\"") : tr("Unlock \"%1\"")).arg(QString::fromStdString(name))));
-      return true;
-    }
-  return false;
+  return set_category_flag(name, &Category::locked, locked,
+                           locked ? tr("Lock \"%1\"") : tr("Unlock \"%1\""));
 }
 
 bool AnnotationsPanel::set_annotation_category(int id, const std::string& category) {

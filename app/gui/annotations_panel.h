@@ -9,6 +9,8 @@
 
 #include <string>
 
+#include "sketch/annotations/annotation.h"
+
 class QComboBox;
 class QLineEdit;
 class QPushButton;
@@ -58,6 +60,9 @@ class AnnotationsPanel : public QDockWidget {
   void show_selection();
   void apply_fields();
   bool locked_id(int id) const;
+  /// Sets a category's visible or locked flag as one undo step named `what` ("%1": its name).
+  bool set_category_flag(const std::string& name, bool Category::*flag, bool value,
+                         const QString& what);
 
   Session& session_;
   QLineEdit* filter_;

@@ -49,6 +49,16 @@ void drag_loop(QWidget* v, double gap) {
   send_mouse(v, QEvent::MouseButtonRelease, point(n), Qt::LeftButton);
 }
 
+/// The area of a mesh's triangles, in world units.
+double area_of(const TriangleMesh& m) {
+  double area = 0;
+  for (const auto& t : m.triangles) {
+    const Vec3d a = m.world_position(t[0]), b = m.world_position(t[1]), c = m.world_position(t[2]);
+    area += 0.5 * length(cross(b - a, c - a));
+  }
+  return area;
+}
+
 std::string json_of(const Session& s) {
   return document_to_json(s.document(), "/");
 }
@@ -94,12 +104,7 @@ class AnnotationAppTest : public QObject {
     w->annotations_panel().export_region_dialog();
     const TriangleMesh patch = read_ply_file(region_file.toStdString());
     QVERIFY(patch.triangle_count() > 10);
-    double patch_area = 0;
-    for (const auto& t : patch.triangles) {
-      const Vec3d a = patch.world_position(t[0]), b = patch.world_position(t[1]),
-                  c = patch.world_position(t[2]);
-      patch_area += 0.5 * length(cross(b - a, c - a));
-    }
+    const double patch_area = area_of(patch);
     QVERIFY2(std::abs(patch_area - *rows[0].area) < 1e-6 * *rows[0].area,
              qPrintable(QString("%1 vs %2").arg(patch_area).arg(*rows[0].area)));
     QCOMPARE(QString::fromStdString(json_of(w->session())), QString::fromStdString(after));
@@ -115,12 +120,7 @@ class AnnotationAppTest : public QObject {
     QVERIFY2(other[0].area.has_value(), other[0].note.c_str());
     // The two sides make the whole sphere (its tessellation's area, a little under 4 pi).
     const TriangleMesh& sphere = *w->session().scans()[0].mesh;
-    double sphere_area = 0;
-    for (const auto& t : sphere.triangles) {
-      const Vec3d a = sphere.world_position(t[0]), b = sphere.world_position(t[1]),
-                  c = sphere.world_position(t[2]);
-      sphere_area += 0.5 * length(cross(b - a, c - a));
-    }
+    const double sphere_area = area_of(sphere);
     QVERIFY(*other[0].area > 2 * std::numbers::pi);
     QVERIFY2(std::abs(*other[0].area + *rows[0].area - sphere_area) < 1e-6 * sphere_area,
              qPrintable(
