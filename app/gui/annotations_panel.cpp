@@ -166,6 +166,15 @@ void AnnotationsPanel::export_region_dialog() {
 }
 
 void AnnotationsPanel::refresh() {
+  if (in_item_change_) {
+    // Qt is still inside the item's setData: clearing the tree now would delete the item under
+    // it. Rebuild once control is back in the event loop.
+    if (!refresh_queued_)
+      QMetaObject::invokeMethod(this, &AnnotationsPanel::refresh, Qt::QueuedConnection);
+    refresh_queued_ = true;
+    return;
+  }
+  refresh_queued_ = false;
   refreshing_ = true;
   const int keep_id = selected_id();
   const std::string keep_category = keep_id ? std::string() : selected_category();
@@ -266,8 +275,10 @@ void AnnotationsPanel::on_item_changed(QTreeWidgetItem* item, int column) {
   if (refreshing_ || item->parent()) return;
   const std::string name = item->data(name_column, kCategoryRole).toString().toStdString();
   const bool on = item->checkState(column) == Qt::Checked;
+  in_item_change_ = true;
   if (column == shown_column) set_category_shown(name, on);
   if (column == locked_column) set_category_locked(name, on);
+  in_item_change_ = false;
 }
 
 void AnnotationsPanel::apply_fields() {

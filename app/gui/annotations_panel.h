@@ -71,6 +71,8 @@ class AnnotationsPanel : public QDockWidget {
   QComboBox* category_;
   QPushButton *add_, *rename_, *colour_, *export_region_;
   bool refreshing_ = false;
+  bool in_item_change_ = false;  ///< inside on_item_changed, called from the item's setData
+  bool refresh_queued_ = false;
 };
 
 }  // namespace sketch::gui

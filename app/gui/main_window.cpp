@@ -183,9 +183,9 @@ void MainWindow::build_menus() {
   connect(importer, &AnnotationImport::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 8000); });
   file->addAction(tr("&Import annotations…"), importer, &AnnotationImport::import_dialog,
-                  QKeySequence(Qt::CTRL | Qt::Key_I));
+                  QKeySequence(tr("Ctrl+I")));
   file->addAction(tr("&Export curves…"), files_, &DocumentFiles::export_curves,
-                  QKeySequence(Qt::CTRL | Qt::Key_E));
+                  QKeySequence(tr("Ctrl+E")));
   file->addAction(tr("Save screens&hot…"), this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), "sketch3d.png",
                                                       tr("PNG images (*.png)"));

@@ -240,11 +240,20 @@ class LandmarkAppTest : public QObject {
     QCOMPARE(bone->text(0), QString("bone"));
     QCOMPARE(bone->childCount(), 1);
     QCOMPARE(bone->child(0)->text(0), QString("nasion · landmarks #1"));
-    // Unticking Shown hides its landmark; ticking it shows it again.
+    // Unticking Shown hides its landmark; ticking it shows it again. The item ticked outlives
+    // its own change (a tree rebuilt inside setCheckState deleted it under Qt's feet): the
+    // rebuild waits for the event loop, and then shows the new state.
+    const int mark = Qt::UserRole + 77;
+    bone->setData(AnnotationsPanel::name_column, mark, "this item");
     bone->setCheckState(AnnotationsPanel::shown_column, Qt::Unchecked);
     states.push_back(json_of(session));
     QVERIFY(!session.document().categories[0].visible);
     QCOMPARE(actors->sphere_count(), std::size_t{1});
+    QCOMPARE(tree->topLevelItem(0)->data(AnnotationsPanel::name_column, mark).toString(),
+             QString("this item"));
+    QCoreApplication::processEvents();
+    QVERIFY(tree->topLevelItem(0)->data(AnnotationsPanel::name_column, mark).isNull());
+    QCOMPARE(tree->topLevelItem(0)->checkState(AnnotationsPanel::shown_column), Qt::Unchecked);
     tree->topLevelItem(0)->setCheckState(AnnotationsPanel::shown_column, Qt::Checked);
     states.push_back(json_of(session));
     QCOMPARE(actors->sphere_count(), std::size_t{2});
