@@ -36,6 +36,14 @@ target_sources(sketch PRIVATE
   src/camera/camera_json.cpp
   src/camera/camera_moves.cpp
 )
+# geodesics: paths along the surface: the edge graph and its Dijkstra path, solver windows,
+# shortening a path within the triangles it passes.
+target_sources(sketch PRIVATE
+  src/geodesics/edge_graph.cpp
+  src/geodesics/geodesic_window.cpp
+  src/geodesics/mesh_point.cpp
+  src/geodesics/path_shortening.cpp
+)
 # mesh: triangle meshes and our readers of PLY, OBJ, OFF and STL; content hashes of mesh files.
 target_sources(sketch PRIVATE
   src/mesh/content_hash.cpp

@@ -11,7 +11,7 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/mesh_setup.h"
-#include "geodesic/geodesic_path.h"
+#include "geodesic/windowed_path.h"
 #include "sketch/document/exports.h"
 
 namespace sketch::cli {
@@ -116,28 +116,41 @@ int run_geodesic(const std::vector<std::string>& argv) {
   }
 
   auto start = std::chrono::steady_clock::now();
-  const geodesic::GeodesicMesh geodesic_mesh(*mesh);
-  const double build_ms =
+  const EdgeGraph graph(*mesh);
+  const MeshAdjacency& adjacency = scene.adjacency(surface);
+  const double graph_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  const geodesic::GeodesicMeshReport& report = geodesic_mesh.report();
-  if (report.faces_left_out() > 0)
-    std::fprintf(stderr,
-                 "sketch3d-cli geodesic: %s: warning: %zu faces left out (%zu degenerate, %zu "
-                 "non-manifold); paths do not cross them\n",
-                 meshes[0].c_str(), report.faces_left_out(), report.degenerate_faces,
-                 report.non_manifold_faces);
   start = std::chrono::steady_clock::now();
   geodesic::GeodesicPath path;
+  std::vector<geodesic::LegReport> legs;
   try {
-    path = geodesic::shortest_path(geodesic_mesh, points, {scene.placement(surface), surface});
+    path = geodesic::windowed_shortest_path(graph, adjacency, points,
+                                            {scene.placement(surface), surface}, &legs);
   } catch (const geodesic::GeodesicError& e) {
     std::fprintf(stderr, "sketch3d-cli geodesic: %s\n", e.what());
     return 1;
   }
   const double path_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "geodesic: %zu points; mesh %.1f ms, path %.1f ms\n",
-               path.path.points.size(), build_ms, path_ms);
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const geodesic::LegReport& leg = legs[i];
+    std::fprintf(stderr,
+                 "geodesic: leg %zu: edge path %.9g, pulled straight %.9g, exact %.9g, window of "
+                 "%zu triangles "
+                 "(bound %.9g, %d tried); %.1f ms edge path, %.1f ms window, %.1f ms exact\n",
+                 i + 1, leg.edge_length, leg.shortened_length, leg.length, leg.window_triangles,
+                 leg.bound, leg.windows, leg.edge_ms, leg.window_ms, leg.exact_ms);
+    if (leg.left_out.faces_left_out() > 0)
+      std::fprintf(stderr,
+                   "sketch3d-cli geodesic: %s: warning: leg %zu: %zu faces left out (%zu "
+                   "degenerate, %zu non-manifold); paths do not cross them\n",
+                   meshes[0].c_str(), i + 1, leg.left_out.faces_left_out(),
+                   leg.left_out.degenerate_faces, leg.left_out.non_manifold_faces);
+  }
+  std::fprintf(
+      stderr,
+      "geodesic: %zu points; edge graph and adjacency %.1f ms (once a mesh), path %.1f ms\n",
+      path.path.points.size(), graph_ms, path_ms);
 
   if (out_path) {
     save_text_atomically(*out_path,

@@ -2,7 +2,7 @@
 # Exact shortest paths on meshes through CGAL's Surface_mesh_shortest_path (GPL): kept out of
 # libsketch, linked into sketch3d-cli (`geodesic`). CGAL is in one translation unit.
 find_package(CGAL REQUIRED)
-add_library(sketch_geodesic STATIC geodesic_path.cpp)
+add_library(sketch_geodesic STATIC geodesic_path.cpp windowed_path.cpp)
 target_include_directories(sketch_geodesic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(sketch_geodesic PUBLIC sketch::sketch PRIVATE CGAL::CGAL)
 target_compile_options(sketch_geodesic PRIVATE -Wall -Wextra)

@@ -189,16 +189,7 @@ SurfaceHit bind(const GeodesicMesh& g, const Support& s, FaceIndex f, const Path
     for (int j = 0; j < 3; ++j)
       if (m.vertex_of[s.v[i]] == tri[j]) w[j] += s.w[i];
   const double sum = w[0] + w[1] + w[2];
-  SurfaceHit hit;
-  hit.surface = frame.surface;
-  hit.triangle = k;
-  hit.b1 = w[1] / sum;
-  hit.b2 = w[2] / sum;
-  const Vec3d p0(mesh.positions[tri[0]]), p1(mesh.positions[tri[1]]), p2(mesh.positions[tri[2]]);
-  const Vec3d local = p0 * (1 - hit.b1 - hit.b2) + p1 * hit.b1 + p2 * hit.b2;
-  hit.point = frame.placement.apply_point(local);
-  hit.normal = normalize(frame.placement.apply_normal(cross(p1 - p0, p2 - p0)));
-  return hit;
+  return world_hit(mesh, {k, w[1] / sum, w[2] / sum}, frame.placement, frame.surface);
 }
 
 Support support_of(const GeodesicMesh& g, const MeshPoint& p, FaceIndex* face,

@@ -11,17 +11,13 @@
 #include <stdexcept>
 
 #include "sketch/annotations/surface_path.h"
+#include "sketch/geodesics/mesh_point.h"
 #include "sketch/geometry/affine_transform.h"
 #include "sketch/mesh/mesh.h"
 
 namespace sketch::geodesic {
 
-/// A point on a mesh, as a SurfaceHit binds it: (1-b1-b2) v0 + b1 v1 + b2 v2 of `triangle`.
-struct MeshPoint {
-  std::int64_t triangle = -1;
-  double b1 = 0;
-  double b2 = 0;
-};
+using sketch::MeshPoint;  ///< (triangle, b1, b2), as a SurfaceHit binds it
 
 /// No shortest path: a point names no triangle the geodesic mesh holds, or the points lie on
 /// different connected parts of it.

@@ -15,6 +15,8 @@ add_executable(sketch_unit_tests
   stl_file_test.cpp
   triangle_test.cpp
   wide_bvh_test.cpp
+  geodesics/edge_graph_test.cpp
+  geodesics/path_shortening_test.cpp
 )
 target_link_libraries(sketch_unit_tests PRIVATE sketch::sketch GTest::gtest_main)
 target_compile_definitions(sketch_unit_tests PRIVATE

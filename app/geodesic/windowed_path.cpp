@@ -1,0 +1,118 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "geodesic/windowed_path.h"
+
+#include <algorithm>
+#include <chrono>
+#include <string>
+
+#include "sketch/geodesics/geodesic_window.h"
+#include "sketch/geodesics/path_shortening.h"
+
+namespace sketch::geodesic {
+namespace {
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+/// One leg in the mesh's own frame, as whole-mesh points.
+std::vector<MeshPoint> windowed_leg(const EdgeGraph& graph, const MeshAdjacency& adjacency,
+                                    const MeshPoint& from, const MeshPoint& to, std::size_t index,
+                                    LegReport& report) {
+  const TriangleMesh& mesh = graph.mesh();
+  const std::string where = index == 0 ? "" : " (leg " + std::to_string(index + 1) + ")";
+  for (const MeshPoint* p : {&from, &to})
+    if (p->triangle < 0 || static_cast<std::size_t>(p->triangle) >= mesh.triangle_count() ||
+        !triangle_usable(mesh, static_cast<std::size_t>(p->triangle)))
+      throw GeodesicError(std::string(p == &from ? "the start point" : "the end point") + where +
+                          " is on triangle " + std::to_string(p->triangle) +
+                          ", which is not a usable triangle of the mesh");
+  auto start = std::chrono::steady_clock::now();
+  const std::optional<MeshPath> edges = edge_graph_path(graph, from, to);
+  report.edge_ms = ms_since(start);
+  if (!edges)
+    throw GeodesicError("no path" + where + ": triangles " + std::to_string(from.triangle) +
+                        " and " + std::to_string(to.triangle) +
+                        " are on different connected parts of the mesh");
+  report.edge_length = edges->length;
+  // Pulled straight, it is a real path a few percent shorter: a tighter bound, a smaller
+  // window, and the exact solve's time falls faster than the window's size.
+  const MeshPath pulled = shorten_path(mesh, adjacency, *edges);
+  report.shortened_length = pulled.length;
+  report.edge_ms = ms_since(start);
+  const Vec3d a = local_position(mesh, from), b = local_position(mesh, to);
+  // A little over the edge path's length: rounding must not drop a triangle it runs through.
+  double bound = std::min(edges->length, pulled.length) * (1 + 1e-9) + 1e-12;
+  // A window of this bound or more holds every usable triangle: the mesh's farthest corner.
+  double reach = 0;
+  const BBox box = mesh.bounds();
+  for (int c = 0; c < 8; ++c) {
+    const Vec3d corner((c & 1) ? box.upper.x : box.lower.x, (c & 2) ? box.upper.y : box.lower.y,
+                       (c & 4) ? box.upper.z : box.lower.z);
+    reach = std::max(reach, length(corner - a) + length(corner - b));
+  }
+  for (;;) {
+    ++report.windows;
+    start = std::chrono::steady_clock::now();
+    const std::vector<std::uint32_t> window = ellipsoid_window(mesh, a, b, bound);
+    const SubMesh sub = sub_mesh(mesh, window);
+    const GeodesicMesh solver(sub.mesh);
+    report.window_ms += ms_since(start);
+    report.bound = bound;
+    report.window_triangles = window.size();
+    report.left_out = solver.report();
+    const MeshPoint local_from{sub.local_triangle(from.triangle), from.b1, from.b2};
+    const MeshPoint local_to{sub.local_triangle(to.triangle), to.b1, to.b2};
+    const bool whole = bound >= reach;
+    if (solver.holds(local_from.triangle) && solver.holds(local_to.triangle)) {
+      try {
+        start = std::chrono::steady_clock::now();
+        const GeodesicPath path = shortest_path(solver, local_from, local_to);
+        report.exact_ms += ms_since(start);
+        if (path.length <= bound || whole) {
+          report.length = path.length;
+          std::vector<MeshPoint> out;
+          out.reserve(path.path.points.size());
+          for (const SurfaceHit& h : path.path.points)
+            out.push_back({sub.triangle_of[static_cast<std::size_t>(h.triangle)], h.b1, h.b2});
+          return out;
+        }
+        bound = 2 * path.length;
+        continue;
+      } catch (const GeodesicError&) {
+        if (whole) throw;
+      }
+    } else {
+      // The faces before it in file order that refused it are in the whole mesh too.
+      const bool start = !solver.holds(local_from.triangle);
+      throw GeodesicError(std::string(start ? "the start point" : "the end point") + where +
+                          " is on triangle " + std::to_string((start ? from : to).triangle) +
+                          ", which the geodesic mesh left out (non-manifold)");
+    }
+    bound *= 2;
+  }
+}
+
+}  // namespace
+
+GeodesicPath windowed_shortest_path(const EdgeGraph& graph, const MeshAdjacency& adjacency,
+                                    std::span<const MeshPoint> stops, const PathFrame& frame,
+                                    std::vector<LegReport>* legs) {
+  if (stops.size() < 2) throw GeodesicError("a path needs at least two points");
+  const TriangleMesh& mesh = graph.mesh();
+  GeodesicPath out;
+  for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
+    LegReport report;
+    const std::vector<MeshPoint> points =
+        windowed_leg(graph, adjacency, stops[i], stops[i + 1], i, report);
+    // Each leg starts at the stop the previous one ended at.
+    for (std::size_t j = i == 0 ? 0 : 1; j < points.size(); ++j)
+      out.path.points.push_back(world_hit(mesh, points[j], frame.placement, frame.surface));
+    if (legs) legs->push_back(report);
+  }
+  out.length = out.path.length();
+  return out;
+}
+
+}  // namespace sketch::geodesic

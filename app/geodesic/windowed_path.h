@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Exact shortest paths on big scans: each leg is solved on the triangles of an ellipsoid
+// around its two ends, sized by the leg's edge-graph path, instead of on the whole mesh.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "geodesic/geodesic_path.h"
+#include "sketch/geodesics/edge_graph.h"
+#include "sketch/mesh/mesh_adjacency.h"
+
+namespace sketch::geodesic {
+
+/// How one leg was solved.
+struct LegReport {
+  double edge_length = 0;       ///< the edge-graph path's length (mesh frame)
+  double shortened_length = 0;  ///< that path pulled straight (shorten_path): the first bound L
+  double bound = 0;             ///< L of the window the exact path came from
+  double length = 0;            ///< the exact leg's length (mesh frame), at most `bound`
+  std::size_t window_triangles = 0;
+  int windows = 0;  ///< windows tried (more than one only where faces left out cut the first)
+  GeodesicMeshReport left_out;  ///< what the last window's CGAL mesh left out
+  double edge_ms = 0;           ///< the edge-graph path and its shortening
+  double window_ms = 0;         ///< choosing the windows' triangles and building their CGAL meshes
+  double exact_ms = 0;          ///< the exact solves
+};
+
+/// The exact shortest path through `stops` (at least two) over graph.mesh(). Each leg from a
+/// to b starts from its edge-graph path pulled straight (shorten_path with `adjacency`, built
+/// from the same mesh), L long; every path from a to b no longer than L
+/// lies in the ellipsoid |x - a| + |x - b| <= L, so the exact path over the triangles meeting
+/// it is the shortest over the whole mesh. Where faces CGAL cannot hold cut that window
+/// apart, L doubles until the window is the whole mesh. The points name the whole mesh's
+/// triangles, as shortest_path() does, and the result equals it up to rounding. Throws
+/// GeodesicError as shortest_path() does. `legs` (optional) receives one report per leg.
+GeodesicPath windowed_shortest_path(const EdgeGraph& graph, const MeshAdjacency& adjacency,
+                                    std::span<const MeshPoint> stops, const PathFrame& frame = {},
+                                    std::vector<LegReport>* legs = nullptr);
+
+}  // namespace sketch::geodesic
