@@ -27,6 +27,7 @@ add_subdirectory(geodesic)
 add_executable(sketch3d-cli
   cli/main.cpp
   cli/arguments.cpp
+  cli/distance_command.cpp
   cli/export_command.cpp
   cli/fit_command.cpp
   cli/geodesic_command.cpp
@@ -39,6 +40,7 @@ add_executable(sketch3d-cli
   cli/ray_file.cpp
   cli/raycast_command.cpp
   cli/region_command.cpp
+  cli/transfer_command.cpp
 )
 target_link_libraries(sketch3d-cli PRIVATE sketch_vtk sketch_hidapi sketch_geodesic)
 install(TARGETS sketch3d-cli RUNTIME DESTINATION bin)
@@ -63,6 +65,7 @@ add_library(sketch_gui STATIC
   gui/closed_curves.cpp
   gui/document_commands.cpp
   gui/document_files.cpp
+  gui/geodesic_tool.cpp
   gui/landmark_tool.cpp
   gui/landmarks_panel.cpp
   gui/live_preview.cpp
@@ -96,7 +99,8 @@ add_library(sketch_gui STATIC
 )
 set_target_properties(sketch_gui PROPERTIES AUTOMOC ON)
 target_include_directories(sketch_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gui)
-target_link_libraries(sketch_gui PUBLIC sketch_vtk sketch_hidapi Qt5::Widgets Qt5::Concurrent
+target_link_libraries(sketch_gui PUBLIC sketch_vtk sketch_hidapi sketch_geodesic Qt5::Widgets
+  Qt5::Concurrent
   VTK::GUISupportQt VTK::RenderingOpenGL2 VTK::RenderingCore VTK::InteractionStyle
   VTK::InteractionWidgets VTK::FiltersCore VTK::FiltersModeling VTK::FiltersSources)
 vtk_module_autoinit(TARGETS sketch_gui MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle

@@ -86,6 +86,7 @@ target_sources(sketch PRIVATE
   src/annotations/region_sides.cpp
   src/annotations/surface_path.cpp
   src/annotations/surface_path_walk.cpp
+  src/annotations/transfer.cpp
 )
 # document: the .sketch.json document, its atomic saves, and the exports.
 target_sources(sketch PRIVATE

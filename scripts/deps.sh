@@ -12,7 +12,7 @@ packages=(
   libvtk9-dev libvtk9-qt-dev qtbase5-dev nlohmann-json3-dev libtbb-dev libhidapi-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   # reference engines for validation and benchmarks, and their data
-  libcgal-dev libcgal-demo libgmp-dev libmpfr-dev libboost-dev libembree-dev
+  libcgal-dev libcgal-demo libgmp-dev libmpfr-dev libboost-dev libeigen3-dev libembree-dev
   # GUI tests under a virtual X server (with a font for the widgets)
   xvfb xauth fonts-dejavu-core
 )

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "sketch/io/number_text.h"
@@ -66,6 +67,22 @@ double parse_number(const std::string& text, const std::string& what) {
 double parse_positive(const std::string& name, const std::string& text) {
   if (const auto v = finite_number(text); v && *v > 0) return *v;
   throw UsageError("--" + name + " must be a positive number, not '" + text + "'");
+}
+
+Vec3d parse_point(const std::string& option, const std::string& text) {
+  std::istringstream s(text);
+  double v[3];
+  for (double& x : v)
+    if (!(s >> x) || !std::isfinite(x))
+      throw UsageError("--" + option + " needs three numbers 'x y z', got '" + text + "'");
+  std::string rest;
+  if (s >> rest)
+    throw UsageError("--" + option + " needs three numbers 'x y z', got '" + text + "'");
+  return {v[0], v[1], v[2]};
+}
+
+bool ends_with(const std::string& s, const std::string& tail) {
+  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
 }
 
 }  // namespace sketch::cli

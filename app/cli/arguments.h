@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "sketch/geometry/vec.h"
+
 namespace sketch::cli {
 
 /// Bad usage or bad input: printed as "sketch3d-cli: <message>", exit status 2.
@@ -22,6 +24,11 @@ double parse_number(const std::string& text, const std::string& what);
 /// `text` as a finite number > 0 for option --`name`, or UsageError "--<name> must be a positive
 /// number, not '<text>'".
 double parse_positive(const std::string& name, const std::string& text);
+/// `text` as a point "x y z" (three finite numbers) for option --`option`, or UsageError
+/// "--<option> needs three numbers 'x y z', got '<text>'".
+Vec3d parse_point(const std::string& option, const std::string& text);
+/// Whether `s` ends with `tail` (file extensions: ".csv", ".vtp").
+bool ends_with(const std::string& s, const std::string& tail);
 
 class Arguments {
  public:

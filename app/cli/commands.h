@@ -19,8 +19,10 @@ int run_export(const std::vector<std::string>& args);
 int run_measure(const std::vector<std::string>& args);
 int run_region(const std::vector<std::string>& args);
 int run_import(const std::vector<std::string>& args);  // Slicer markups, MeshLab PickPoints
+int run_transfer(const std::vector<std::string>& args);
 // Exact shortest paths on a mesh (app/geodesic, docs/geodesics.md).
 int run_geodesic(const std::vector<std::string>& args);
+int run_distance(const std::vector<std::string>& args);  // heat-method distance fields
 // Defined in app/bench, present when built with SKETCH_BUILD_BENCH (SKETCH_HAVE_BENCH).
 int run_bench(const std::vector<std::string>& args);
 int run_bench_mesh(const std::vector<std::string>& args);

@@ -17,22 +17,6 @@
 namespace sketch::cli {
 namespace {
 
-Vec3d parse_point(const std::string& option, const std::string& text) {
-  std::istringstream s(text);
-  double v[3];
-  for (double& x : v)
-    if (!(s >> x) || !std::isfinite(x))
-      throw UsageError("--" + option + " needs three numbers 'x y z', got '" + text + "'");
-  std::string rest;
-  if (s >> rest)
-    throw UsageError("--" + option + " needs three numbers 'x y z', got '" + text + "'");
-  return {v[0], v[1], v[2]};
-}
-
-bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-
 std::string path_csv(const SurfacePath& path) {
   std::string out = "index,x,y,z,triangle,b1,b2\n";
   char line[256];

@@ -49,9 +49,17 @@ constexpr const char* kUsage =
     "  import DOC [--mesh M]... --from F.mrk.json|F.pp [--max-distance D] --out DOC2\n"
     "      3D Slicer markups or MeshLab picked points snapped onto the meshes; residuals on "
     "stderr\n"
+    "  transfer DOC --from-mesh A --to-mesh B [--transform \"m00 ... m33\"] [--max-distance D]\n"
+    "           [--max-normal-angle DEG] [--csv POINTS.csv] --out DOC2\n"
+    "      move the annotations from mesh A onto mesh B (another version of the scan); flagged\n"
+    "      points on stderr; the last line on stdout is 'transferred N, flagged F, residual ...'\n"
     "  geodesic --mesh M --from \"x y z\" --to \"x y z\" [--via \"x y z\"]... [--out F.csv|F.vtp]\n"
     "      the exact shortest path over the mesh between the points snapped onto it\n"
     "      (index,x,y,z,triangle,b1,b2 per point); the last line on stdout is 'length L'\n"
+    "  distance --mesh M --from \"x y z\" [--from \"x y z\"]... --out F.vtp [--spacing S]\n"
+    "      the geodesic distance (heat method) from the points to every vertex: the mesh with\n"
+    "      point data geodesic_distance; iso-lines every S in F.isolines.vtp; the last line\n"
+    "      on stdout is 'distance max D'\n"
 #ifdef SKETCH_HAVE_BENCH
     "  bench --mesh M [--rays R | --kind stroke|mixed|random --count N] [--engines a,b,...]\n"
     "        [--threads T] [--build-threads B] [--reps K] [--edge-rays E] [--json]\n"
@@ -83,7 +91,9 @@ int main(int argc, char** argv) {
     if (command == "measure") return sketch::cli::run_measure(args);
     if (command == "region") return sketch::cli::run_region(args);
     if (command == "import") return sketch::cli::run_import(args);
+    if (command == "transfer") return sketch::cli::run_transfer(args);
     if (command == "geodesic") return sketch::cli::run_geodesic(args);
+    if (command == "distance") return sketch::cli::run_distance(args);
 #ifdef SKETCH_HAVE_BENCH
     if (command == "bench") return sketch::cli::run_bench(args);
     if (command == "bench-mesh") return sketch::cli::run_bench_mesh(args);

@@ -8,6 +8,7 @@
 #include "cli/arguments.h"
 #include "cli/commands.h"
 #include "cli/mesh_setup.h"
+#include "geodesic/surface_distances.h"
 #include "sketch/annotations/measurements.h"
 #include "sketch/document/exports.h"
 
@@ -24,7 +25,11 @@ int run_measure(const std::vector<std::string>& argv) {
   // Areas need the meshes; --no-meshes measures what the document alone holds.
   std::optional<Scene> scene;
   if (!args.flag("no-meshes")) scene = load_document_scene(doc, args.values("mesh"));
-  const std::vector<Measurement> rows = measure_document(doc, scene ? &*scene : nullptr);
+  // Lines and open curves on a mesh get the exact geodesic between their ends.
+  std::optional<geodesic::SurfaceDistances> along;
+  if (scene) along.emplace(*scene);
+  const std::vector<Measurement> rows = measure_document(doc, scene ? &*scene : nullptr, nullptr,
+                                                         along ? along->function() : nullptr);
   std::ostringstream csv;
   write_measurements_csv(rows, csv);
   if (auto out = args.value("csv")) {

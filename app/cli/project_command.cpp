@@ -92,10 +92,6 @@ int parse_runs(const std::string& text) {
   return static_cast<int>(runs);
 }
 
-bool ends_with(const std::string& s, const std::string& e) {
-  return s.size() >= e.size() && s.compare(s.size() - e.size(), e.size(), e) == 0;
-}
-
 }  // namespace
 
 int run_project(const std::vector<std::string>& argv) {

@@ -25,6 +25,7 @@
 #include "closed_curves.h"
 #include "document_commands.h"
 #include "document_files.h"
+#include "geodesic_tool.h"
 #include "landmark_tool.h"
 #include "landmarks_panel.h"
 #include "markup_actors.h"
@@ -61,6 +62,7 @@ MainWindow::MainWindow()
       *session_, [this] { return view_->camera(); }, [this] { return strokes_panel_->selected(); },
       this);
   landmark_tool_ = new LandmarkTool(*session_, *view_, this);
+  geodesic_tool_ = new GeodesicTool(*session_, *view_, this);
   landmarks_panel_ = new LandmarksPanel(*landmark_tool_, this);
   annotations_panel_ = new AnnotationsPanel(*session_, this);
   closed_curves_ = new ClosedCurves(*session_, this);
@@ -104,9 +106,16 @@ MainWindow::MainWindow()
           [this](const PenSample& s) { stroke_tool_->add(s); });
   connect(view_, &SketchView::stroke_finished, this, [this] { stroke_tool_->finish(); });
   connect(view_, &SketchView::picked, this, &MainWindow::on_picked);
-  connect(view_, &SketchView::point_pressed, landmark_tool_, &LandmarkTool::press);
+  connect(view_, &SketchView::point_pressed, this, [this](double x, double y) {
+    if (view_->mode() == ToolMode::geodesic)
+      geodesic_tool_->press(x, y);
+    else
+      landmark_tool_->press(x, y);
+  });
   connect(view_, &SketchView::point_moved, landmark_tool_, &LandmarkTool::move);
   connect(view_, &SketchView::point_released, landmark_tool_, &LandmarkTool::release);
+  connect(geodesic_tool_, &GeodesicTool::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(annotations_panel_, &AnnotationsPanel::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(annotations_panel_->tree(), &QTreeWidget::currentItemChanged, this, [this] {
@@ -211,6 +220,19 @@ void MainWindow::build_menus() {
       QKeySequence::Delete);
   edit->addAction(
       tr("C&lose curve"), this, [this] { close_selected(); }, QKeySequence(Qt::Key_C));
+  QAction* finish = edit->addAction(
+      tr("&Finish geodesic path"), this, [this] { geodesic_tool_->finish(); },
+      QKeySequence(Qt::Key_Return));
+  QAction* take_back = edit->addAction(
+      tr("Take back the last geodesic point"), this, [this] { geodesic_tool_->remove_last(); },
+      QKeySequence(Qt::Key_Backspace));
+  // Only while a path is being made: Return and Backspace stay the line edits' otherwise.
+  finish->setEnabled(false);
+  take_back->setEnabled(false);
+  connect(geodesic_tool_, &GeodesicTool::path_changed, this, [this, finish, take_back] {
+    finish->setEnabled(geodesic_tool_->stop_count() >= 2);
+    take_back->setEnabled(geodesic_tool_->stop_count() >= 1);
+  });
   edit->addAction(
       tr("Region &side from a click"), this,
       [this] {
@@ -286,8 +308,8 @@ void MainWindow::build_toolbar() {
       {tr("Draw"), ToolMode::draw},         {tr("Plane"), ToolMode::plane},
       {tr("Select"), ToolMode::select},     {tr("Erase"), ToolMode::erase},
       {tr("Landmark"), ToolMode::landmark}, {tr("Line"), ToolMode::line},
-      {tr("Angle"), ToolMode::angle}};
-  const char* keys[] = {"D", "P", "S", "E", "L", "M", "A"};
+      {tr("Angle"), ToolMode::angle},       {tr("Geodesic"), ToolMode::geodesic}};
+  const char* keys[] = {"D", "P", "S", "E", "L", "M", "A", "G"};
   int k = 0;
   for (const auto& [name, mode] : modes) {
     QAction* a = bar->addAction(name, this, [this, m = mode] { set_mode(m); });
@@ -328,7 +350,10 @@ void MainWindow::build_status_bar() {
 }
 
 void MainWindow::set_mode(ToolMode mode) {
-  if (mode != view_->mode()) landmark_tool_->cancel();
+  if (mode != view_->mode()) {
+    landmark_tool_->cancel();
+    geodesic_tool_->cancel();
+  }
   view_->set_mode(mode);
   if (mode == ToolMode::landmark) {
     landmarks_panel_->show();
@@ -428,6 +453,22 @@ void MainWindow::on_strokes_changed() {
       c.selected = selected == i;
       curves.push_back(std::move(c));
     }
+  }
+  // Curves without samples (imported, geodesics): their bound polylines, in their category's
+  // colour, as wide as a thin stroke.
+  const Document& doc = session_->document();
+  const double width = 0.003 * length(session_->bounds().diagonal());
+  for (const SurfaceCurve& sc : doc.curves) {
+    if (!doc.shown(sc.info) || sc.path.points.size() < 2) continue;
+    DisplayCurve c;
+    for (const SurfaceHit& h : sc.path.points)
+      c.points.push_back(h.point);
+    if (sc.path.closed) c.points.push_back(sc.path.points.front().point);
+    c.widths.assign(c.points.size(), width);
+    const Category* category = doc.category(sc.info.category);
+    const Color color = category ? category->color : sc.color;
+    c.color = {color.r, color.g, color.b};
+    curves.push_back(std::move(c));
   }
   const Camera cam = view_->camera();
   actors_->set_strokes(curves, style_, normalize(cam.focal_point - cam.position));

@@ -25,6 +25,7 @@ class PlanePanel;
 class PlaneGizmo;
 class TabletInput;
 class LandmarkTool;
+class GeodesicTool;
 class LandmarksPanel;
 class AnnotationsPanel;
 class ClosedCurves;
@@ -43,6 +44,7 @@ class MainWindow : public QMainWindow {
   StrokesPanel& strokes_panel() { return *strokes_panel_; }
   PlanePanel& plane_panel() { return *plane_panel_; }
   LandmarkTool& landmark_tool() { return *landmark_tool_; }
+  GeodesicTool& geodesic_tool() { return *geodesic_tool_; }
   LandmarksPanel& landmarks_panel() { return *landmarks_panel_; }
   AnnotationsPanel& annotations_panel() { return *annotations_panel_; }
   /// The annotation selected in the Annotations panel, else the stroke selected in the Strokes
@@ -91,6 +93,7 @@ class MainWindow : public QMainWindow {
   StrokesPanel* strokes_panel_;
   PlanePanel* plane_panel_;
   LandmarkTool* landmark_tool_;
+  GeodesicTool* geodesic_tool_;
   LandmarksPanel* landmarks_panel_;
   AnnotationsPanel* annotations_panel_;
   ClosedCurves* closed_curves_;

@@ -23,6 +23,7 @@
 #include <optional>
 #include <sstream>
 
+#include "geodesic/surface_distances.h"
 #include "session.h"
 
 namespace sketch::gui {
@@ -99,7 +100,10 @@ MeasurementsPanel::MeasurementsPanel(Session& session, QWidget* parent)
   connect(copy_, &QPushButton::clicked, this, &MeasurementsPanel::copy);
   connect(export_, &QAction::triggered, this, &MeasurementsPanel::export_csv);
   connect(&session_, &Session::strokes_changed, this, &MeasurementsPanel::schedule);
-  connect(&session_, &Session::meshes_changed, this, &MeasurementsPanel::schedule);
+  connect(&session_, &Session::meshes_changed, this, [this] {
+    along_.reset();
+    schedule();
+  });
   connect(&session_, &Session::planes_changed, this, &MeasurementsPanel::schedule);
   connect(session_.undo_stack(), &QUndoStack::indexChanged, this, &MeasurementsPanel::schedule);
   connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
@@ -113,6 +117,8 @@ MeasurementsPanel::MeasurementsPanel(Session& session, QWidget* parent)
   });
   refresh();
 }
+
+MeasurementsPanel::~MeasurementsPanel() = default;
 
 void MeasurementsPanel::schedule() {
   // Hidden, the panel only notes that it is out of date: measuring costs (areas cut the mesh).
@@ -128,8 +134,9 @@ void MeasurementsPanel::set_headers() {
   const std::string& unit = session_.document().unit;
   table_->setHorizontalHeaderLabels(
       {tr("id"), tr("kind"), tr("label"), tr("category"), measurement_header(tr("length"), unit, 1),
-       measurement_header(tr("chord"), unit, 1), measurement_header(tr("area"), unit, 2),
-       measurement_header(tr("perimeter"), unit, 1), tr("angle (°)")});
+       measurement_header(tr("along surface"), unit, 1), measurement_header(tr("chord"), unit, 1),
+       measurement_header(tr("area"), unit, 2), measurement_header(tr("perimeter"), unit, 1),
+       tr("angle (°)")});
 }
 
 void MeasurementsPanel::refresh() {
@@ -137,7 +144,8 @@ void MeasurementsPanel::refresh() {
   stale_ = false;
   ++refreshes_;
   try {
-    rows_ = measure_document(session_.document(), &session_.scene(), &regions_);
+    if (!along_) along_ = std::make_unique<geodesic::SurfaceDistances>(session_.scene());
+    rows_ = measure_document(session_.document(), &session_.scene(), &regions_, along_->function());
   } catch (const std::exception& e) {
     rows_.clear();
     emit message(tr("Cannot measure the annotations: %1").arg(e.what()));
@@ -161,6 +169,7 @@ void MeasurementsPanel::refresh() {
     table_->setItem(r, label, text(m.label));
     table_->setItem(r, category, text(m.category));
     table_->setItem(r, length, new NumberItem(m.length, 'g', 6));
+    table_->setItem(r, along_surface, new NumberItem(m.surface_length, 'g', 6));
     table_->setItem(r, chord, new NumberItem(m.chord, 'g', 6));
     auto* area_item = new NumberItem(m.area, 'g', 6);
     if (!note.isEmpty()) area_item->setToolTip(note);

@@ -10,10 +10,15 @@
 #include <QString>
 #include <QTimer>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "sketch/annotations/measurements.h"
+
+namespace sketch::geodesic {
+class SurfaceDistances;
+}
 
 class QAction;
 class QPushButton;
@@ -30,6 +35,7 @@ class MeasurementsPanel : public QDockWidget {
   Q_OBJECT
  public:
   MeasurementsPanel(Session& session, QWidget* parent);
+  ~MeasurementsPanel() override;
 
   QTableWidget* table() const { return table_; }
   QAction* export_action() const { return export_; }
@@ -51,7 +57,19 @@ class MeasurementsPanel : public QDockWidget {
   void export_csv();
 
   /// Columns of the table.
-  enum Column { id, kind, label, category, length, chord, area, perimeter, angle, column_count };
+  enum Column {
+    id,
+    kind,
+    label,
+    category,
+    length,
+    along_surface,
+    chord,
+    area,
+    perimeter,
+    angle,
+    column_count
+  };
 
  signals:
   void message(const QString& text);
@@ -71,6 +89,9 @@ class MeasurementsPanel : public QDockWidget {
   QTimer timer_;
   std::vector<Measurement> rows_;
   RegionCache regions_;  ///< areas already cut: a refresh recuts only the curves that changed
+  /// Geodesics already solved (lines' and open curves' surface lengths); dropped when the
+  /// meshes change.
+  std::unique_ptr<geodesic::SurfaceDistances> along_;
   int refreshes_ = 0;
   bool stale_ = false;  ///< changes came while hidden
   bool first_show_ = true;

@@ -79,7 +79,7 @@ void SketchView::set_mode(ToolMode mode) {
   if (stroke_active_) end_stroke();
   mode_ = mode;
   const bool aims = mode == ToolMode::draw || mode == ToolMode::landmark ||
-                    mode == ToolMode::line || mode == ToolMode::angle;
+                    mode == ToolMode::line || mode == ToolMode::angle || mode == ToolMode::geodesic;
   setCursor(aims ? Qt::CrossCursor : Qt::ArrowCursor);
 }
 

@@ -62,3 +62,10 @@ sketch_app_test(sketch_measurements_app_tests app_measurements SOURCES measureme
 # clicks and keys, dragging on the surface, erasing; undo and redo of every step.
 sketch_app_test(sketch_landmark_app_tests app_landmarks SOURCES landmark_app_test.cpp
   LIBRARY sketch_gui)
+
+# The Geodesic tool on the bundled scan beside a Line's chord, and the README's picture of both
+# (SKETCH3D_UPDATE_SCREENSHOTS=1 writes it into docs/images).
+sketch_app_test(sketch_geodesic_app_tests app_geodesic SOURCES geodesic_app_test.cpp
+  LIBRARY sketch_gui DEFINITIONS SKETCH_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual"
+  SKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SKETCH_SAMPLE_SCAN="${PROJECT_SOURCE_DIR}/resources/sample/dragon.ply")

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Landmark, Line and Angle tools and the Close command in the real app, with real mouse and
-// key events under a virtual X server: a template walked through (place, skip, place again,
-// reorder), a landmark dragged over the surface, lines, angles, erasing, closing a stroke; and
-// every step undone and redone, giving back the document's JSON byte for byte.
+// The Landmark, Line, Angle and Geodesic tools and the Close command in the real app, with real
+// mouse and key events under a virtual X server: a template walked through (place, skip, place
+// again, reorder), a landmark dragged over the surface, lines, angles, erasing, a geodesic
+// through clicked points, closing a stroke; and every step undone and redone, giving back the
+// document's JSON byte for byte.
 #include <QAction>
 #include <QApplication>
 #include <QLabel>
@@ -23,6 +24,7 @@
 #include "app_test_support.h"
 #include "app_test_window.h"
 #include "document_files.h"
+#include "geodesic_tool.h"
 #include "landmark_tool.h"
 #include "landmarks_panel.h"
 #include "main_window.h"
@@ -280,6 +282,62 @@ class LandmarkAppTest : public QObject {
     for (QTreeWidgetItemIterator it(tree); *it; ++it)
       if (!(*it)->data(0, Qt::UserRole).isNull()) ++rows;
     QCOMPARE(rows, 1);
+    check_undo_redo(session, states);
+  }
+
+  void theGeodesicToolJoinsClickedPointsOverTheSurface() {
+    auto w = open_sphere();
+    QWidget* v = &w->view();
+    Session& session = w->session();
+    GeodesicTool& tool = w->geodesic_tool();
+    std::vector<std::string> states{json_of(session)};
+    QTest::keyClick(w.get(), Qt::Key_G);
+    QCOMPARE(w->view().mode(), ToolMode::geodesic);
+    click(v, centre(v, -90, 20));
+    QCOMPARE(tool.stop_count(), std::size_t{1});
+    QTest::keyClick(w.get(), Qt::Key_Return);  // one point: nothing to add yet
+    QCOMPARE(session.document().curves.size(), std::size_t{0});
+    click(v, centre(v, 90, -30));
+    QCOMPARE(tool.stop_count(), std::size_t{2});
+    // The preview shows at once; the exact path replaces it.
+    QVERIFY(tool.path().points.size() >= 2);
+    const double preview = tool.path().length();
+    tool.wait();
+    QVERIFY(tool.exact());
+    const SurfacePath exact = tool.path();
+    const SurfaceHit a = exact.points.front(), b = exact.points.back();
+    QVERIFY(on_sphere(a) && on_sphere(b));
+    for (const SurfaceHit& h : exact.points)
+      QVERIFY(on_sphere(h));
+    // The great circle's arc, less the tessellation's shortfall; never below the chord, never
+    // above the preview (a path on the surface too).
+    const double arc = std::acos(dot(normalize(a.point), normalize(b.point)));
+    QVERIFY2(std::abs(exact.length() - arc) < 0.005 * arc,
+             qPrintable(QString("%1 vs arc %2").arg(exact.length()).arg(arc)));
+    QVERIFY(exact.length() > length(b.point - a.point));
+    QVERIFY(exact.length() <= preview * (1 + 1e-9));
+    // A third point, taken back with Backspace.
+    click(v, centre(v, 0, 80));
+    QCOMPARE(tool.stop_count(), std::size_t{3});
+    QTest::keyClick(w.get(), Qt::Key_Backspace);
+    QCOMPARE(tool.stop_count(), std::size_t{2});
+    tool.wait();
+    QVERIFY(std::abs(tool.path().length() - exact.length()) < 1e-12);
+    // Return adds it: a curve of origin "geodesic", measured like any other.
+    QTest::keyClick(w.get(), Qt::Key_Return);
+    states.push_back(json_of(session));
+    QCOMPARE(tool.stop_count(), std::size_t{0});
+    const auto& curves = session.document().curves;
+    QCOMPARE(curves.size(), std::size_t{1});
+    QCOMPARE(QString::fromStdString(curves[0].origin), QString("geodesic"));
+    QVERIFY(curves[0].path == exact);
+    const auto rows = measure_document(session.document(), &session.scene());
+    QCOMPARE(rows.size(), std::size_t{1});
+    QVERIFY(rows[0].length && std::abs(*rows[0].length - exact.length()) < 1e-12);
+    // Another tool drops the path being made.
+    click(v, centre(v, 30, 30));
+    QTest::keyClick(w.get(), Qt::Key_D);
+    QCOMPARE(tool.stop_count(), std::size_t{0});
     check_undo_redo(session, states);
   }
 

@@ -32,6 +32,7 @@
 #include "app_test_input.h"
 #include "app_test_support.h"
 #include "document_files.h"
+#include "geodesic/surface_distances.h"
 #include "landmarks_panel.h"
 #include "main_window.h"
 #include "markup_actors.h"
@@ -203,7 +204,10 @@ class MeasurementsAppTest : public QObject {
                    {{"patch", patch, "the region"}, {"bone", {0.9, 0.9, 0.8}, ""}}, {"patch"});
     const Session& session = w->session();
     QCOMPARE(session.document().markups.size(), std::size_t{2});
-    const auto rows = measure_document(session.document(), &session.scene());
+    // As the panel measures: with the exact geodesics for lines and open curves.
+    geodesic::SurfaceDistances along(session.scene());
+    const auto rows =
+        measure_document(session.document(), &session.scene(), nullptr, along.function());
     QCOMPARE(rows.size(), std::size_t{3});
     QCOMPARE(rows[0].kind, std::string("closed"));
     QVERIFY2(rows[0].area, rows[0].note.c_str());

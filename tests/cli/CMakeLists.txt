@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # sketch3d-cli run as a user runs it: real files, real exit codes, real messages.
-add_executable(sketch_cli_tests cli_test.cpp cli_runner.cpp)
+add_executable(sketch_cli_tests cli_test.cpp cli_runner.cpp transfer_cli_test.cpp)
 target_link_libraries(sketch_cli_tests PRIVATE sketch::sketch GTest::gtest_main)
 target_compile_definitions(sketch_cli_tests PRIVATE
   SKETCH_CLI="$<TARGET_FILE:sketch3d-cli>"

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Exact shortest paths (app/geodesic, GPL through CGAL) and `sketch3d-cli geodesic`.
-add_executable(sketch_geodesic_tests geodesic_test.cpp windowed_path_test.cpp
+add_executable(sketch_geodesic_tests distance_field_test.cpp geodesic_test.cpp windowed_path_test.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/../cli/cli_runner.cpp)
 target_include_directories(sketch_geodesic_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli
   ${CMAKE_CURRENT_SOURCE_DIR}/../unit)

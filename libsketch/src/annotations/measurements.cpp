@@ -23,6 +23,21 @@ double angle_at(const Vec3d& a, const Vec3d& b, const Vec3d& c) {
   return std::atan2(length(cross(u, v)), dot(u, v)) * 180 / std::numbers::pi;
 }
 
+bool on_one_mesh(const SurfaceHit& a, const SurfaceHit& b) {
+  return a.surface >= 0 && a.surface == b.surface && a.triangle >= 0 && b.triangle >= 0;
+}
+
+/// surface_length from the two ends, when they lie on one mesh.
+void measure_along_surface(const SurfaceDistance& surface_distance, const SurfaceHit& from,
+                           const SurfaceHit& to, Measurement& row) {
+  if (!surface_distance || !on_one_mesh(from, to)) return;
+  row.surface_length = surface_distance(from, to);
+  if (!row.surface_length) {
+    if (!row.note.empty()) row.note += "; ";
+    row.note += "no path along the surface joins the ends";
+  }
+}
+
 /// Area and perimeter of a closed path on a mesh, into the row (a note when there is none).
 void measure_region(const Scene* scene, RegionCache* cache, const SurfacePath& path,
                     const std::optional<RegionSide>& side, Measurement& row) {
@@ -46,17 +61,21 @@ void measure_region(const Scene* scene, RegionCache* cache, const SurfacePath& p
   }
 }
 
-void measure_curve(const Scene* scene, RegionCache* cache, const SurfacePath& path,
-                   const std::optional<RegionSide>& side, Measurement& row) {
+void measure_curve(const Scene* scene, RegionCache* cache, const SurfaceDistance& surface_distance,
+                   const SurfacePath& path, const std::optional<RegionSide>& side,
+                   Measurement& row) {
   row.kind = path.closed ? "closed" : "curve";
   row.length = path.length();
   row.point_count = path.points.size();
   if (!path.points.empty())
     row.chord = distance(path.points.front().point, path.points.back().point);
+  if (path.points.size() >= 2 && !path.closed)
+    measure_along_surface(surface_distance, path.points.front(), path.points.back(), row);
   if (path.closed) measure_region(scene, cache, path, side, row);
 }
 
-Measurement stroke_row(const DrawnStroke& s, const Scene* scene, RegionCache* cache) {
+Measurement stroke_row(const DrawnStroke& s, const Scene* scene, RegionCache* cache,
+                       const SurfaceDistance& surface_distance) {
   Measurement row;
   row.id = s.info.id;
   row.label = s.info.label;
@@ -67,7 +86,7 @@ Measurement stroke_row(const DrawnStroke& s, const Scene* scene, RegionCache* ca
   if (s.paths.empty() && scene) trace_surface_paths(traced.emplace(s), *scene);
   const DrawnStroke& d = traced ? *traced : s;
   if (d.paths.size() == 1 && !d.paths[0].points.empty()) {
-    measure_curve(scene, cache, d.paths[0], d.region, row);
+    measure_curve(scene, cache, surface_distance, d.paths[0], d.region, row);
     return row;
   }
   // Several pieces (or none traced): the length of every piece, the chord end to end.
@@ -83,7 +102,7 @@ Measurement stroke_row(const DrawnStroke& s, const Scene* scene, RegionCache* ca
   return row;
 }
 
-Measurement markup_row(const Markup& m) {
+Measurement markup_row(const Markup& m, const SurfaceDistance& surface_distance) {
   Measurement row;
   row.id = m.info.id;
   row.label = m.info.label;
@@ -101,7 +120,9 @@ Measurement markup_row(const Markup& m) {
       break;
     case MarkupKind::line:
       row.kind = "line";
-      if (complete) row.length = row.chord = distance(row.positions[0], row.positions[1]);
+      if (!complete) break;
+      row.length = row.chord = distance(row.positions[0], row.positions[1]);
+      measure_along_surface(surface_distance, *m.points[0].position, *m.points[1].position, row);
       break;
     case MarkupKind::angle:
       row.kind = "angle";
@@ -120,20 +141,21 @@ void write_number(std::ostream& out, const std::optional<double>& v) {
 }  // namespace
 
 std::vector<Measurement> measure_document(const Document& document, const Scene* scene,
-                                          RegionCache* cache) {
+                                          RegionCache* cache,
+                                          const SurfaceDistance& surface_distance) {
   std::vector<Measurement> rows;
   for (const DrawnStroke& s : document.strokes)
-    rows.push_back(stroke_row(s, scene, cache));
+    rows.push_back(stroke_row(s, scene, cache, surface_distance));
   for (const SurfaceCurve& c : document.curves) {
     Measurement row;
     row.id = c.info.id;
     row.label = c.info.label;
     row.category = c.info.category;
-    measure_curve(scene, cache, c.path, c.region, row);
+    measure_curve(scene, cache, surface_distance, c.path, c.region, row);
     rows.push_back(std::move(row));
   }
   for (const Markup& m : document.markups)
-    rows.push_back(markup_row(m));
+    rows.push_back(markup_row(m, surface_distance));
   std::stable_sort(rows.begin(), rows.end(),
                    [](const Measurement& a, const Measurement& b) { return a.id < b.id; });
   return rows;

@@ -17,6 +17,7 @@ PressAction press_action(Tool tool, Pointer pointer, PressButton button) {
     case Tool::landmark:
     case Tool::line:
     case Tool::angle:
+    case Tool::geodesic:
       return PressAction::place_point;
     case Tool::plane:
       return pointer == Pointer::mouse ? PressAction::move_plane : PressAction::none;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <sstream>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "cli_runner.h"
 #include "sketch/mesh/off_file.h"
 #include "sketch/mesh/ply_file.h"
+#include "sketch/strokes/scene.h"
 
 namespace sketch::testing {
 namespace {
@@ -270,9 +272,66 @@ TEST(CliMeasure, AVersion1DocumentIsMeasuredOnItsMesh) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[1][1], "curve");  // version 1 had no closed strokes
   EXPECT_GT(std::stod(rows[1][4]), 2.0);
+  // The geodesic between the curve's ends: no shorter than the chord, no longer than the curve
+  // itself (a path along the surface between the same ends).
+  ASSERT_FALSE(rows[1][5].empty()) << r.err;
+  const double along = std::stod(rows[1][5]), chord = std::stod(rows[1][6]);
+  EXPECT_GE(along, chord * (1 - 1e-12));
+  EXPECT_LE(along, std::stod(rows[1][4]));
   // Measuring changes nothing: the file is still version 1.
   EXPECT_EQ(read_text(dir.file("old.sketch.json")),
             read_text(kData + "/version1_loop.sketch.json"));
+}
+
+TEST(CliMeasure, ALineOnTheScanHasItsGeodesicBesideTheChord) {
+  ScratchDir dir;
+  std::filesystem::copy(kData + "/sphere.off", dir.file("sphere.off"));
+  Scene scene;
+  scene.add_mesh(std::make_shared<const TriangleMesh>(read_off_file(kData + "/sphere.off")));
+  const auto a = scene.snap({0.6, 0, 0.8}), b = scene.snap({0, 0.6, 0.8});
+  ASSERT_TRUE(a && b);
+  const auto point = [](const SurfaceHit& h) {
+    return Json{{"name", ""},
+                {"point", {h.point.x, h.point.y, h.point.z}},
+                {"attachment", {0, h.triangle, h.b1, h.b2}},
+                {"normal", {h.normal.x, h.normal.y, h.normal.z}}};
+  };
+  const Json doc = {{"format", "sketch3d"},
+                    {"version", 2},
+                    {"unit", "mm"},
+                    {"next_id", 2},
+                    {"meshes", {{{"path", "sphere.off"}}}},
+                    {"planes", Json::array()},
+                    {"annotations",
+                     {{{"id", 1},
+                       {"kind", "line"},
+                       {"label", "span"},
+                       {"points", {point(a->hit), point(b->hit)}}}}}};
+  std::ofstream(dir.file("line.sketch.json")) << doc.dump();
+  const CliResult r = run_cli("measure " + shell_word(dir.file("line.sketch.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = csv_rows(r.out);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][1], "line");
+  const double chord = std::stod(rows[1][6]), along = std::stod(rows[1][5]);
+  EXPECT_DOUBLE_EQ(chord, length(b->hit.point - a->hit.point));
+  // The sphere's arc between the two, less the tessellation's shortfall (the polyhedron lies
+  // inside the sphere; its geodesics are up to about 1% shorter at this size).
+  const double arc = std::acos(dot(normalize(a->hit.point), normalize(b->hit.point)));
+  EXPECT_GT(along, chord);
+  EXPECT_NEAR(along, arc, 0.015 * arc);
+  // The same number as `sketch3d-cli geodesic` between the same points.
+  const auto word = [](const Vec3d& p) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "'" << p.x << " " << p.y << " " << p.z << "'";
+    return s.str();
+  };
+  const CliResult g = run_cli("geodesic --mesh " + shell_word(dir.file("sphere.off")) + " --from " +
+                              word(a->hit.point) + " --to " + word(b->hit.point));
+  ASSERT_EQ(g.status, 0) << g.err;
+  const std::string last = g.out.substr(g.out.rfind("length "));
+  EXPECT_NEAR(std::stod(last.substr(7)), along, 1e-9 * along);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ add_executable(sketch_annotations_tests
   surface_path_dragon_test.cpp
   surface_path_sweep_test.cpp
   surface_path_test.cpp
+  transfer_test.cpp
   ../strokes/schema_check.cpp
   ../strokes/strokes_test_support.cpp
 )

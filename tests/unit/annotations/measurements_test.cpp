@@ -58,6 +58,55 @@ TEST(Measurements, LinesAnglesAndLandmarks) {
   EXPECT_EQ(row(rows, 5).normals[1], (Vec3d{0, 0, 1}));
 }
 
+TEST(Measurements, SurfaceLengthOfLinesAndOpenCurvesOnOneMesh) {
+  // A stand-in for the exact geodesic: a known number per pair of triangles, nothing for a
+  // pair on triangle 9; what it is asked for is recorded.
+  std::vector<std::pair<std::int64_t, std::int64_t>> asked;
+  const SurfaceDistance along = [&](const SurfaceHit& a, const SurfaceHit& b) {
+    asked.push_back({a.triangle, b.triangle});
+    return b.triangle == 9 ? std::nullopt : std::optional<double>(10.0 * a.triangle + b.triangle);
+  };
+  const auto on_mesh = [](Vec3d p, std::int64_t triangle, int surface = 1) {
+    SurfaceHit h = on_plane(p);
+    h.surface = surface;
+    h.triangle = triangle;
+    return h;
+  };
+  Document d;
+  Markup line = markup(MarkupKind::line, {{0, 0, 0}, {3, 4, 0}});
+  line.points[0].position = on_mesh({0, 0, 0}, 2);
+  line.points[1].position = on_mesh({3, 4, 0}, 5);
+  d.markups.push_back(line);
+  Markup unreachable = line;
+  unreachable.points[1].position = on_mesh({3, 4, 0}, 9);
+  d.markups.push_back(unreachable);
+  Markup across = line;  // ends on two different meshes
+  across.points[1].position = on_mesh({3, 4, 0}, 5, 2);
+  d.markups.push_back(across);
+  d.markups.push_back(markup(MarkupKind::line, {{0, 0, 0}, {1, 0, 0}}));  // on a plane
+  SurfaceCurve open;
+  open.path.points = {on_mesh({0, 0, 0}, 3), on_mesh({1, 0, 0}, 3), on_mesh({1, 1, 0}, 4)};
+  d.curves.push_back(open);
+  SurfaceCurve closed = open;
+  closed.path.closed = true;
+  d.curves.push_back(closed);
+  number_annotations(d);
+  const auto rows = measure_document(d, nullptr, nullptr, along);
+  const auto id_of = [&](const Markup& m) { return m.info.id; };
+  EXPECT_EQ(*row(rows, id_of(d.markups[0])).surface_length, 25);
+  EXPECT_DOUBLE_EQ(*row(rows, id_of(d.markups[0])).chord, 5);
+  EXPECT_FALSE(row(rows, id_of(d.markups[1])).surface_length);
+  EXPECT_EQ(row(rows, id_of(d.markups[1])).note, "no path along the surface joins the ends");
+  EXPECT_FALSE(row(rows, id_of(d.markups[2])).surface_length);
+  EXPECT_FALSE(row(rows, id_of(d.markups[3])).surface_length);
+  EXPECT_EQ(*row(rows, d.curves[0].info.id).surface_length, 34);
+  EXPECT_FALSE(row(rows, d.curves[1].info.id).surface_length);
+  // Only the pairs on one mesh were asked about.
+  EXPECT_EQ(asked, (std::vector<std::pair<std::int64_t, std::int64_t>>{{3, 4}, {2, 5}, {2, 9}}));
+  // Without the function nothing is asked and nothing is filled.
+  EXPECT_FALSE(measure_document(d)[0].surface_length);
+}
+
 TEST(Measurements, AnIncompleteLineHasNoLength) {
   Document d;
   Markup m = markup(MarkupKind::line, {{0, 0, 0}, {1, 0, 0}});

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -20,12 +21,14 @@ struct Measurement {
   std::string kind;  ///< "curve", "closed", "landmark", "line", "angle"
   std::string label;
   std::string category;
-  std::optional<double> length;          ///< curves: along the bound polyline; lines: distance
-  std::optional<double> surface_length;  ///< shortest length along the surface (geodesics)
-  std::optional<double> chord;           ///< straight distance between the first and last point
-  std::optional<double> area;            ///< closed curves on a mesh: the enclosed patch
-  std::optional<double> perimeter;       ///< closed curves: the polyline's length
-  std::optional<double> angle_deg;       ///< angles: at the second point, 0..180
+  std::optional<double> length;  ///< curves: along the bound polyline; lines: distance
+  /// Lines and open curves whose ends are on one mesh: the shortest way along the surface
+  /// between the ends (the geodesic), beside the straight chord.
+  std::optional<double> surface_length;
+  std::optional<double> chord;      ///< straight distance between the first and last point
+  std::optional<double> area;       ///< closed curves on a mesh: the enclosed patch
+  std::optional<double> perimeter;  ///< closed curves: the polyline's length
+  std::optional<double> angle_deg;  ///< angles: at the second point, 0..180
   /// Markups: the placed points in order, world coordinates; curves: none (see point_count).
   std::vector<Vec3d> positions;
   std::vector<Vec3d> normals;   ///< landmarks: the surface normal at each placed point
@@ -34,13 +37,21 @@ struct Measurement {
   std::string note;
 };
 
+/// The shortest distance along the surface between two points on the same mesh (world
+/// units), or nothing when no path joins them. libsketch has no exact one of its own: the CLI
+/// and the app pass app/geodesic's (CGAL's exact polyhedral geodesics).
+using SurfaceDistance =
+    std::function<std::optional<double>(const SurfaceHit& from, const SurfaceHit& to)>;
+
 /// Measures every annotation, in id order. With a scene (the document's meshes and planes,
 /// as make_scene() builds it), closed curves on meshes get their region's area, and strokes
 /// whose bound polylines are not stored (version-1 documents) get them traced first. Without
 /// a scene, areas stay empty with a note. With a cache, regions cut before (same mesh, placement,
-/// path and side) are not cut again.
+/// path and side) are not cut again. With `surface_distance`, lines and open curves whose two
+/// ends lie on one mesh get their surface_length (a note says when there is no path).
 std::vector<Measurement> measure_document(const Document& document, const Scene* scene = nullptr,
-                                          RegionCache* cache = nullptr);
+                                          RegionCache* cache = nullptr,
+                                          const SurfaceDistance& surface_distance = {});
 
 /// CSV with the header id,kind,label,category,length,surface_length,chord,area,perimeter,angle,
 /// points. Numbers with 17 significant digits; `points` holds a markup's positions as

@@ -6,8 +6,9 @@
 
 namespace sketch {
 
-/// The tool chosen in the toolbar. Landmark, Line and Angle place markup points.
-enum class Tool { draw, plane, select, erase, landmark, line, angle };
+/// The tool chosen in the toolbar. Landmark, Line and Angle place markup points; Geodesic
+/// places the points a shortest path over the mesh runs through.
+enum class Tool { draw, plane, select, erase, landmark, line, angle, geodesic };
 
 /// What touches the view: the mouse, the pen's tip, or the eraser end of the pen.
 enum class Pointer { mouse, pen_tip, eraser_end };
@@ -30,8 +31,8 @@ enum class PressAction {
 ///   - the right button rotates and the middle button pans, in every tool;
 ///   - the eraser end erases, in every tool;
 ///   - otherwise (left button, pen tip) the tool decides: Draw draws, Select selects, Erase
-///     erases; Landmark, Line and Angle place (or drag) points; Plane gives the mouse to the
-///     plane's handle and ignores the pen.
+///     erases; Landmark, Line, Angle and Geodesic place (or drag) points; Plane gives the mouse to
+///     the plane's handle and ignores the pen.
 PressAction press_action(Tool tool, Pointer pointer, PressButton button = PressButton::left);
 
 }  // namespace sketch

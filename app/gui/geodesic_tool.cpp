@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "geodesic_tool.h"
+
+#include <vtkActor.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <QCoreApplication>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include "annotation_commands.h"
+#include "geodesic/windowed_path.h"
+#include "scene_actors.h"
+#include "session.h"
+#include "sketch/annotations/markup_pointer.h"
+#include "sketch/geodesics/path_shortening.h"
+#include "sketch_view.h"
+
+namespace sketch::gui {
+
+/// One exact solve, run on a worker thread: it holds a copy of the scene (which keeps the mesh,
+/// its adjacency and edge graph alive) and its own copy of the points.
+struct GeodesicTool::Solve {
+  Scene scene;
+  std::shared_ptr<const EdgeGraph> graph;
+  std::vector<MeshPoint> stops;
+  int surface = 0;
+  int generation = 0;
+  std::optional<SurfacePath> path;
+  QString error;
+};
+
+GeodesicTool::GeodesicTool(Session& session, SketchView& view, QObject* parent)
+    : QObject(parent),
+      session_(session),
+      view_(view),
+      watcher_(new QFutureWatcher<std::shared_ptr<Solve>>(this)),
+      actor_(vtkActor::New()),
+      line_(vtkPolyData::New()) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(line_);
+  actor_->SetMapper(mapper);
+  actor_->PickableOff();
+  actor_->GetProperty()->SetLineWidth(4.0);
+  actor_->GetProperty()->LightingOff();
+  actor_->VisibilityOff();
+  view_.renderer()->AddActor(actor_);
+  connect(watcher_, &QFutureWatcher<std::shared_ptr<Solve>>::finished, this, [this] {
+    const std::shared_ptr<Solve> done = watcher_->result();
+    if (!done || done->generation != generation_) return;  // the points changed since
+    if (done->path) {
+      path_ = *done->path;
+      exact_ = true;
+      failure_.clear();
+    } else {
+      failure_ = done->error;
+      emit message(tr("No exact path: %1").arg(done->error));
+    }
+    show_path();
+  });
+}
+
+GeodesicTool::~GeodesicTool() {
+  watcher_->waitForFinished();
+  view_.renderer()->RemoveActor(actor_);
+  actor_->Delete();
+  line_->Delete();
+}
+
+std::shared_ptr<const EdgeGraph> GeodesicTool::graph(int surface) {
+  const TriangleMesh* mesh = &session_.scene().mesh(surface);
+  std::shared_ptr<const EdgeGraph>& g = graphs_[mesh];
+  if (!g) g = std::make_shared<const EdgeGraph>(*mesh);
+  return g;
+}
+
+void GeodesicTool::press(double x, double y) {
+  const Scene& scene = session_.scene();
+  StrokeSettings settings = session_.settings;
+  settings.placement = Placement::meshes;  // a geodesic runs over a mesh
+  const auto hit = place_point(scene, view_.camera(), x, y, settings);
+  if (!hit || hit->triangle < 0) {
+    emit message(tr("A geodesic runs over a mesh: click on one"));
+    return;
+  }
+  if (!stops_.empty() && hit->surface != stops_.front().surface) {
+    emit message(tr("All the points of a geodesic are on one mesh"));
+    return;
+  }
+  stops_.push_back(*hit);
+  solve();
+}
+
+void GeodesicTool::remove_last() {
+  if (stops_.empty()) return;
+  stops_.pop_back();
+  solve();
+}
+
+void GeodesicTool::cancel() {
+  stops_.clear();
+  solve();
+}
+
+void GeodesicTool::solve() {
+  ++generation_;
+  exact_ = false;
+  failure_.clear();
+  path_ = {};
+  if (stops_.size() == 1) path_.points = stops_;
+  if (stops_.size() < 2) {
+    show_path();
+    return;
+  }
+  const Scene& scene = session_.scene();
+  const int surface = stops_.front().surface;
+  const TriangleMesh& mesh = scene.mesh(surface);
+  const std::shared_ptr<const EdgeGraph> g = graph(surface);
+  // The preview: each leg's edge path pulled straight (a few milliseconds).
+  for (std::size_t i = 0; i + 1 < stops_.size(); ++i) {
+    const auto edges = edge_graph_path(*g, mesh_point_of(stops_[i]), mesh_point_of(stops_[i + 1]));
+    if (!edges) {
+      emit message(tr("No path over the surface joins point %1 and point %2 (other parts of "
+                      "the mesh)")
+                       .arg(i + 1)
+                       .arg(i + 2));
+      stops_.pop_back();
+      solve();
+      return;
+    }
+    const MeshPath pulled = shorten_path(mesh, scene.adjacency(surface), *edges);
+    for (std::size_t j = i == 0 ? 0 : 1; j < pulled.points.size(); ++j)
+      path_.points.push_back(world_hit(mesh, pulled.points[j], scene.placement(surface), surface));
+  }
+  show_path();
+  auto job = std::make_shared<Solve>();
+  job->scene = scene;
+  job->graph = g;
+  job->surface = surface;
+  job->generation = generation_;
+  for (const SurfaceHit& h : stops_)
+    job->stops.push_back(mesh_point_of(h));
+  watcher_->setFuture(QtConcurrent::run([job] {
+    try {
+      job->path = geodesic::windowed_shortest_path(
+                      *job->graph, job->scene.adjacency(job->surface), job->stops,
+                      {job->scene.placement(job->surface), job->surface})
+                      .path;
+    } catch (const std::exception& e) {
+      job->error = QString::fromUtf8(e.what());
+    }
+    return job;
+  }));
+}
+
+void GeodesicTool::wait() {
+  watcher_->waitForFinished();
+  QCoreApplication::processEvents();  // delivers finished()
+}
+
+void GeodesicTool::show_path() {
+  std::vector<Vec3d> points;
+  for (const SurfaceHit& h : path_.points)
+    points.push_back(h.point);
+  const Vec3d origin = display_origin(points);
+  line_->ShallowCopy(polyline(points, {}, origin));
+  actor_->SetPosition(origin.x, origin.y, origin.z);
+  // Exact: the colour paths are drawn in; the preview: a paler one.
+  const Color c = session_.color;
+  const double fade = exact_ ? 1.0 : 0.45;
+  actor_->GetProperty()->SetColor(1 - fade * (1 - c.r), 1 - fade * (1 - c.g), 1 - fade * (1 - c.b));
+  actor_->SetVisibility(points.size() >= 2);
+  view_.request_render();
+  emit path_changed();
+}
+
+bool GeodesicTool::finish() {
+  if (stops_.size() < 2) {
+    emit message(tr("A geodesic needs two points or more: click on the mesh"));
+    return false;
+  }
+  if (!exact_) {
+    emit message(failure_.isEmpty() ? tr("The exact path is still being solved")
+                                    : tr("No exact path: %1").arg(failure_));
+    return false;
+  }
+  ImportedParts parts = session_.imported_parts();
+  SurfaceCurve curve;
+  curve.info.id = parts.next_id++;
+  curve.path = path_;
+  curve.origin = "geodesic";
+  curve.color = session_.color;
+  parts.curves.push_back(curve);
+  session_.undo_stack()->push(new ImportCommand(session_, parts, tr("Geodesic path")));
+  emit message(tr("Geodesic %1: length %2").arg(curve.info.id).arg(path_.length(), 0, 'g', 6));
+  stops_.clear();
+  solve();
+  return true;
+}
+
+}  // namespace sketch::gui

@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Geodesic tool: click points on a mesh and get the shortest path over its surface through
+// them. At each click the path shows at once as the edge path pulled straight (often exact
+// already), while the exact path (CGAL, on a window of the scan) is solved in the background
+// and replaces it. Return adds the path to the document as a curve (one undo step), Backspace
+// takes back the last point, choosing another tool drops the path.
+#pragma once
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QString>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "sketch/annotations/surface_path.h"
+#include "sketch/geodesics/edge_graph.h"
+
+class vtkActor;
+class vtkPolyData;
+
+namespace sketch::gui {
+
+class Session;
+class SketchView;
+
+class GeodesicTool : public QObject {
+  Q_OBJECT
+ public:
+  GeodesicTool(Session& session, SketchView& view, QObject* parent);
+  ~GeodesicTool() override;
+
+  /// Adds a point where the click lands on a mesh (all points on one mesh).
+  void press(double x, double y);
+  /// Takes back the last point.
+  void remove_last();
+  /// Forgets the points and the path.
+  void cancel();
+  /// Adds the path as a curve (origin "geodesic"), one undo step; false, with a message, when
+  /// there are fewer than two points or the exact path is not there yet or failed.
+  bool finish();
+
+  std::size_t stop_count() const { return stops_.size(); }
+  const SurfacePath& path() const { return path_; }
+  /// The path shown is the exact one (not the preview).
+  bool exact() const { return exact_; }
+  /// Waits for the exact path being solved (tests; the app never blocks on it).
+  void wait();
+
+ signals:
+  void message(const QString& text);
+  /// The points or the path shown changed.
+  void path_changed();
+
+ private:
+  struct Solve;
+  void solve();
+  void show_path();
+  std::shared_ptr<const EdgeGraph> graph(int surface);
+
+  Session& session_;
+  SketchView& view_;
+  std::vector<SurfaceHit> stops_;
+  SurfacePath path_;
+  bool exact_ = false;
+  int generation_ = 0;
+  QString failure_;  ///< why the exact path failed, for finish()
+  QFutureWatcher<std::shared_ptr<Solve>>* watcher_;
+  /// Each mesh's edge graph, by the mesh it was built from.
+  std::map<const TriangleMesh*, std::shared_ptr<const EdgeGraph>> graphs_;
+  vtkActor* actor_;
+  vtkPolyData* line_;
+};
+
+}  // namespace sketch::gui
