@@ -43,6 +43,7 @@ target_sources(sketch PRIVATE
   src/geodesics/geodesic_window.cpp
   src/geodesics/mesh_point.cpp
   src/geodesics/path_shortening.cpp
+  src/geodesics/straighten.cpp
 )
 # mesh: triangle meshes and our readers of PLY, OBJ, OFF and STL; content hashes of mesh files.
 target_sources(sketch PRIVATE

@@ -23,6 +23,7 @@
 #include "annotation_import.h"
 #include "annotations_panel.h"
 #include "closed_curves.h"
+#include "curve_straightening.h"
 #include "document_commands.h"
 #include "document_files.h"
 #include "geodesic_tool.h"
@@ -220,6 +221,12 @@ void MainWindow::build_menus() {
       QKeySequence::Delete);
   edit->addAction(
       tr("C&lose curve"), this, [this] { close_selected(); }, QKeySequence(Qt::Key_C));
+  edit->addAction(
+      tr("S&traighten curve"), this,
+      [this] {
+        statusBar()->showMessage(straighten_annotation(*session_, selected_annotation()), 8000);
+      },
+      QKeySequence(Qt::Key_T));
   QAction* finish = edit->addAction(
       tr("&Finish geodesic path"), this, [this] { geodesic_tool_->finish(); },
       QKeySequence(Qt::Key_Return));

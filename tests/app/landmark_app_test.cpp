@@ -2,8 +2,8 @@
 // The Landmark, Line, Angle and Geodesic tools and the Close command in the real app, with real
 // mouse and key events under a virtual X server: a template walked through (place, skip, place
 // again, reorder), a landmark dragged over the surface, lines, angles, erasing, a geodesic
-// through clicked points, closing a stroke; and every step undone and redone, giving back the
-// document's JSON byte for byte.
+// through clicked points, straightening and closing a stroke; and every step undone and redone,
+// giving back the document's JSON byte for byte.
 #include <QAction>
 #include <QApplication>
 #include <QLabel>
@@ -11,6 +11,7 @@
 #include <QListWidget>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTreeWidget>
@@ -338,6 +339,46 @@ class LandmarkAppTest : public QObject {
     click(v, centre(v, 30, 30));
     QTest::keyClick(w.get(), Qt::Key_D);
     QCOMPARE(tool.stop_count(), std::size_t{0});
+    check_undo_redo(session, states);
+  }
+
+  void straightenPullsADrawnStrokeTautBesideIt() {
+    auto w = open_sphere();
+    QWidget* v = &w->view();
+    Session& session = w->session();
+    std::vector<std::string> states{json_of(session)};
+    // A wavy stroke across the sphere's face.
+    const int n = 80;
+    auto point = [&](int i) {
+      const double t = static_cast<double>(i) / n;
+      return centre(v, (t - 0.5) * 0.3 * v->width(),
+                    0.05 * v->height() * std::sin(3 * 2 * std::numbers::pi * t));
+    };
+    send_mouse(v, QEvent::MouseButtonPress, point(0), Qt::LeftButton);
+    for (int i = 1; i <= n; ++i)
+      send_mouse(v, QEvent::MouseMove, point(i), Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, point(n), Qt::LeftButton);
+    states.push_back(json_of(session));
+    QCOMPARE(session.document().strokes.size(), std::size_t{1});
+    const SurfacePath drawn = session.document().strokes[0].paths.at(0);
+    QTest::keyClick(w.get(), Qt::Key_T);  // Edit › Straighten curve
+    states.push_back(json_of(session));
+    const auto& curves = session.document().curves;
+    QCOMPARE(curves.size(), std::size_t{1});
+    QCOMPARE(QString::fromStdString(curves[0].origin), QString("straightened"));
+    QCOMPARE(session.document().strokes.size(), std::size_t{1});  // the stroke stays
+    const SurfacePath& taut = curves[0].path;
+    const Vec3d a = drawn.points.front().point, b = drawn.points.back().point;
+    QVERIFY(length(taut.points.front().point - a) < 1e-12);
+    QVERIFY(length(taut.points.back().point - b) < 1e-12);
+    for (const SurfaceHit& h : taut.points)
+      QVERIFY(on_sphere(h));
+    // Taut over the sphere: the great circle between the ends, well short of the wavy stroke.
+    const double arc = std::acos(dot(normalize(a), normalize(b)));
+    QVERIFY2(std::abs(taut.length() - arc) < 0.005 * arc,
+             qPrintable(QString("%1 vs arc %2").arg(taut.length()).arg(arc)));
+    QVERIFY(taut.length() < 0.95 * drawn.length());
+    QVERIFY(w->statusBar()->currentMessage().contains("straightened"));
     check_undo_redo(session, states);
   }
 
