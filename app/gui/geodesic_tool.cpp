@@ -8,6 +8,7 @@
 #include <vtkRenderer.h>
 #include <QCoreApplication>
 #include <QtConcurrent/QtConcurrentRun>
+#include <cmath>
 
 #include "annotation_commands.h"
 #include "geodesic/windowed_path.h"
@@ -48,7 +49,12 @@ GeodesicTool::GeodesicTool(Session& session, SketchView& view, QObject* parent)
   view_.renderer()->AddActor(actor_);
   connect(watcher_, &QFutureWatcher<std::shared_ptr<Solve>>::finished, this, [this] {
     const std::shared_ptr<Solve> done = watcher_->result();
-    if (!done || done->generation != generation_) return;  // the points changed since
+    solving_ = false;
+    if (exact_wanted_) {  // the points changed since: solve them now
+      start_exact();
+      return;
+    }
+    if (!done || done->generation != generation_) return;
     if (done->path) {
       path_ = *done->path;
       exact_ = true;
@@ -76,6 +82,18 @@ std::shared_ptr<const EdgeGraph> GeodesicTool::graph(int surface) {
 }
 
 void GeodesicTool::press(double x, double y) {
+  constexpr double grab_px = 10;
+  dragging_.reset();
+  double best = grab_px;
+  for (std::size_t i = 0; i < stops_.size(); ++i) {
+    const Vec3d d = view_.camera().to_display(stops_[i].point);
+    const double distance = std::hypot(d.x - x, d.y - y);
+    if (d.z > 0 && distance <= best) {
+      best = distance;
+      dragging_ = i;
+    }
+  }
+  if (dragging_) return;
   const Scene& scene = session_.scene();
   StrokeSettings settings = session_.settings;
   settings.placement = Placement::meshes;  // a geodesic runs over a mesh
@@ -92,6 +110,18 @@ void GeodesicTool::press(double x, double y) {
   solve();
 }
 
+void GeodesicTool::move(double x, double y) {
+  if (!dragging_ || *dragging_ >= stops_.size()) return;
+  const auto hit = slide_point(session_.scene(), view_.camera(), x, y, stops_[*dragging_].surface);
+  if (!hit || hit->triangle < 0) return;  // off its mesh: the point waits where it was
+  stops_[*dragging_] = *hit;
+  solve();
+}
+
+void GeodesicTool::release() {
+  dragging_.reset();
+}
+
 void GeodesicTool::remove_last() {
   if (stops_.empty()) return;
   stops_.pop_back();
@@ -99,6 +129,7 @@ void GeodesicTool::remove_last() {
 }
 
 void GeodesicTool::cancel() {
+  dragging_.reset();
   stops_.clear();
   solve();
 }
@@ -120,6 +151,11 @@ void GeodesicTool::solve() {
   // The preview: each leg's edge path pulled straight (a few milliseconds).
   for (std::size_t i = 0; i + 1 < stops_.size(); ++i) {
     const auto edges = edge_graph_path(*g, mesh_point_of(stops_[i]), mesh_point_of(stops_[i + 1]));
+    if (!edges && dragging_) {  // dragged onto another part: no path until it comes back
+      path_ = {};
+      show_path();
+      return;
+    }
     if (!edges) {
       emit message(tr("No path over the surface joins point %1 and point %2 (other parts of "
                       "the mesh)")
@@ -134,9 +170,22 @@ void GeodesicTool::solve() {
       path_.points.push_back(world_hit(mesh, pulled.points[j], scene.placement(surface), surface));
   }
   show_path();
+  start_exact();
+}
+
+void GeodesicTool::start_exact() {
+  if (watcher_->isRunning()) {
+    exact_wanted_ = true;
+    return;
+  }
+  exact_wanted_ = false;
+  if (stops_.size() < 2) return;
+  solving_ = true;
+  const Scene& scene = session_.scene();
+  const int surface = stops_.front().surface;
   auto job = std::make_shared<Solve>();
   job->scene = scene;
-  job->graph = g;
+  job->graph = graph(surface);
   job->surface = surface;
   job->generation = generation_;
   for (const SurfaceHit& h : stops_)
@@ -155,8 +204,10 @@ void GeodesicTool::solve() {
 }
 
 void GeodesicTool::wait() {
-  watcher_->waitForFinished();
-  QCoreApplication::processEvents();  // delivers finished()
+  while (solving_) {
+    watcher_->waitForFinished();
+    QCoreApplication::processEvents();  // delivers finished(), which may start the next solve
+  }
 }
 
 void GeodesicTool::show_path() {

@@ -2,8 +2,10 @@
 // The Geodesic tool: click points on a mesh and get the shortest path over its surface through
 // them. At each click the path shows at once as the edge path pulled straight (often exact
 // already), while the exact path (CGAL, on a window of the scan) is solved in the background
-// and replaces it. Return adds the path to the document as a curve (one undo step), Backspace
-// takes back the last point, choosing another tool drops the path.
+// and replaces it. A press on a placed point drags it over its mesh: the preview follows at
+// every move, and the exact path is solved again as soon as the last solve is done. Return adds the
+// path to the document as a curve (one undo step), Backspace takes back the last point, choosing
+// another tool drops the path.
 #pragma once
 
 #include <QFutureWatcher>
@@ -31,8 +33,12 @@ class GeodesicTool : public QObject {
   GeodesicTool(Session& session, SketchView& view, QObject* parent);
   ~GeodesicTool() override;
 
-  /// Adds a point where the click lands on a mesh (all points on one mesh).
+  /// On a placed point: starts dragging it. Elsewhere: adds a point where the click lands on
+  /// a mesh (all points on one mesh).
   void press(double x, double y);
+  /// While dragging: the point slides over its mesh to (x, y), the preview follows.
+  void move(double x, double y);
+  void release();
   /// Takes back the last point.
   void remove_last();
   /// Forgets the points and the path.
@@ -56,6 +62,9 @@ class GeodesicTool : public QObject {
  private:
   struct Solve;
   void solve();
+  /// The exact solve of the current points, unless one is running (it then starts again when
+  /// that one is done).
+  void start_exact();
   void show_path();
   std::shared_ptr<const EdgeGraph> graph(int surface);
 
@@ -65,7 +74,10 @@ class GeodesicTool : public QObject {
   SurfacePath path_;
   bool exact_ = false;
   int generation_ = 0;
-  QString failure_;  ///< why the exact path failed, for finish()
+  std::optional<std::size_t> dragging_;  ///< the point being dragged
+  bool exact_wanted_ = false;            ///< the points changed while a solve was running
+  bool solving_ = false;                 ///< a solve started whose result is not in yet
+  QString failure_;                      ///< why the exact path failed, for finish()
   QFutureWatcher<std::shared_ptr<Solve>>* watcher_;
   /// Each mesh's edge graph, by the mesh it was built from.
   std::map<const TriangleMesh*, std::shared_ptr<const EdgeGraph>> graphs_;

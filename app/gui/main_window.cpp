@@ -113,8 +113,16 @@ MainWindow::MainWindow()
     else
       landmark_tool_->press(x, y);
   });
-  connect(view_, &SketchView::point_moved, landmark_tool_, &LandmarkTool::move);
-  connect(view_, &SketchView::point_released, landmark_tool_, &LandmarkTool::release);
+  connect(view_, &SketchView::point_moved, this, [this](double x, double y) {
+    if (view_->mode() == ToolMode::geodesic)
+      geodesic_tool_->move(x, y);
+    else
+      landmark_tool_->move(x, y);
+  });
+  connect(view_, &SketchView::point_released, this, [this] {
+    geodesic_tool_->release();
+    landmark_tool_->release();
+  });
   connect(geodesic_tool_, &GeodesicTool::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(annotations_panel_, &AnnotationsPanel::message, this,

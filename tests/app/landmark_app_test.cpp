@@ -317,6 +317,25 @@ class LandmarkAppTest : public QObject {
              qPrintable(QString("%1 vs arc %2").arg(exact.length()).arg(arc)));
     QVERIFY(exact.length() > length(b.point - a.point));
     QVERIFY(exact.length() <= preview * (1 + 1e-9));
+    // Dragging the second point: the path follows, the same number of points.
+    send_mouse(v, QEvent::MouseButtonPress, centre(v, 90, -30), Qt::LeftButton);
+    for (int i = 1; i <= 6; ++i)
+      send_mouse(v, QEvent::MouseMove, centre(v, 90 - 5 * i, -30 + 15 * i), Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, centre(v, 60, 60), Qt::LeftButton);
+    QCOMPARE(tool.stop_count(), std::size_t{2});
+    tool.wait();
+    QVERIFY(tool.exact());
+    const SurfaceHit moved = tool.path().points.back();
+    QVERIFY(length(moved.point - b.point) > 0.1);
+    QVERIFY(moved.point.y < -0.1);  // the view's y is up: the point went down the screen
+    const double moved_arc = std::acos(dot(normalize(a.point), normalize(moved.point)));
+    QVERIFY(std::abs(tool.path().length() - moved_arc) < 0.005 * moved_arc);
+    // And back where it was: the same exact path as before.
+    send_mouse(v, QEvent::MouseButtonPress, centre(v, 60, 60), Qt::LeftButton);
+    send_mouse(v, QEvent::MouseMove, centre(v, 90, -30), Qt::LeftButton);
+    send_mouse(v, QEvent::MouseButtonRelease, centre(v, 90, -30), Qt::LeftButton);
+    tool.wait();
+    QVERIFY(std::abs(tool.path().length() - exact.length()) < 1e-9);
     // A third point, taken back with Backspace.
     click(v, centre(v, 0, 80));
     QCOMPARE(tool.stop_count(), std::size_t{3});

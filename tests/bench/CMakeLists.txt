@@ -17,3 +17,13 @@ target_compile_definitions(sketch_micro_bench PRIVATE
 add_executable(sketch_annotation_bench annotation_bench.cpp)
 target_link_libraries(sketch_annotation_bench PRIVATE sketch::sketch benchmark::benchmark)
 target_include_directories(sketch_annotation_bench PRIVATE ${CMAKE_SOURCE_DIR}/tests/unit)
+
+# Geodesics on a scan ($SKETCH_SCAN, else the sample dragon): the preview, the exact path on its
+# window against CGAL on the whole mesh, distance fields:
+#   SKETCH_SCAN=$(scripts/fetch-dragon.sh) build/tests/bench/sketch_geodesic_bench
+if(TARGET sketch_geodesic)
+  add_executable(sketch_geodesic_bench geodesic_bench.cpp)
+  target_link_libraries(sketch_geodesic_bench PRIVATE sketch_geodesic benchmark::benchmark)
+  target_compile_definitions(sketch_geodesic_bench PRIVATE
+    SKETCH_SAMPLE_SCAN="${CMAKE_SOURCE_DIR}/resources/sample/dragon.ply")
+endif()
