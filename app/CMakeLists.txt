@@ -63,7 +63,7 @@ add_library(sketch_gui STATIC
   gui/annotations_panel.cpp
   gui/camera_controller.cpp
   gui/closed_curves.cpp
-  gui/curve_straightening.cpp
+  gui/derived_curves.cpp
   gui/document_commands.cpp
   gui/document_files.cpp
   gui/geodesic_tool.cpp

@@ -44,6 +44,8 @@ target_sources(sketch PRIVATE
   src/geodesics/mesh_point.cpp
   src/geodesics/path_shortening.cpp
   src/geodesics/straighten.cpp
+  src/geodesics/surface_join.cpp
+  src/geodesics/surface_projection.cpp
 )
 # mesh: triangle meshes and our readers of PLY, OBJ, OFF and STL; content hashes of mesh files.
 target_sources(sketch PRIVATE

@@ -23,7 +23,7 @@
 #include "annotation_import.h"
 #include "annotations_panel.h"
 #include "closed_curves.h"
-#include "curve_straightening.h"
+#include "derived_curves.h"
 #include "document_commands.h"
 #include "document_files.h"
 #include "geodesic_tool.h"
@@ -235,6 +235,9 @@ void MainWindow::build_menus() {
         statusBar()->showMessage(straighten_annotation(*session_, selected_annotation()), 8000);
       },
       QKeySequence(Qt::Key_T));
+  edit->addAction(tr("&Project onto surface"), this, [this] {
+    statusBar()->showMessage(project_annotation(*session_, selected_annotation()), 8000);
+  });
   QAction* finish = edit->addAction(
       tr("&Finish geodesic path"), this, [this] { geodesic_tool_->finish(); },
       QKeySequence(Qt::Key_Return));

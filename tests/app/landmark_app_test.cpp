@@ -2,8 +2,8 @@
 // The Landmark, Line, Angle and Geodesic tools and the Close command in the real app, with real
 // mouse and key events under a virtual X server: a template walked through (place, skip, place
 // again, reorder), a landmark dragged over the surface, lines, angles, erasing, a geodesic
-// through clicked points, straightening and closing a stroke; and every step undone and redone,
-// giving back the document's JSON byte for byte.
+// through clicked points, straightening and closing a stroke, projecting a curve; and every step
+// undone and redone, giving back the document's JSON byte for byte.
 #include <QAction>
 #include <QApplication>
 #include <QLabel>
@@ -20,6 +20,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "annotation_commands.h"
 #include "annotations_panel.h"
 #include "app_test_input.h"
 #include "app_test_support.h"
@@ -398,6 +399,44 @@ class LandmarkAppTest : public QObject {
              qPrintable(QString("%1 vs arc %2").arg(taut.length()).arg(arc)));
     QVERIFY(taut.length() < 0.95 * drawn.length());
     QVERIFY(w->statusBar()->currentMessage().contains("straightened"));
+    check_undo_redo(session, states);
+  }
+
+  void projectOntoSurfaceMovesAnImportedCurveOntoTheMesh() {
+    auto w = open_sphere();
+    Session& session = w->session();
+    // An imported curve of free points hovering just above the sphere's front.
+    ImportedParts parts = session.imported_parts();
+    SurfaceCurve hovering;
+    hovering.info.id = parts.next_id++;
+    hovering.info.label = "outline";
+    hovering.origin = "imported";
+    for (int i = 0; i <= 30; ++i) {
+      SurfaceHit h;  // on no surface: a free point
+      const double x = -0.3 + 0.02 * i;
+      h.point = normalize(Vec3d{x, 0.1, 1}) * 1.02;
+      hovering.path.points.push_back(h);
+    }
+    parts.curves.push_back(hovering);
+    session.undo_stack()->push(new ImportCommand(session, parts, "Import"));
+    std::vector<std::string> states{json_of(session)};
+    w->annotations_panel().select_id(hovering.info.id);
+    QAction* project = nullptr;
+    for (QAction* a : w->findChildren<QAction*>())
+      if (a->text() == "&Project onto surface") project = a;
+    QVERIFY(project);
+    project->trigger();
+    states.push_back(json_of(session));
+    const auto& curves = session.document().curves;
+    QCOMPARE(curves.size(), std::size_t{2});
+    QCOMPARE(QString::fromStdString(curves[1].origin), QString("projected"));
+    QCOMPARE(QString::fromStdString(curves[1].info.label), QString("outline (projected)"));
+    for (const SurfaceHit& h : curves[1].path.points)
+      QVERIFY(on_sphere(h));
+    QVERIFY(length(curves[1].path.points.front().point - normalize(hovering.path.points[0].point)) <
+            2e-3);
+    const QString said = w->statusBar()->currentMessage();
+    QVERIFY2(said.contains("31 points moved"), qPrintable(said));
     check_undo_redo(session, states);
   }
 

@@ -18,6 +18,7 @@ add_executable(sketch_unit_tests
   geodesics/edge_graph_test.cpp
   geodesics/path_shortening_test.cpp
   geodesics/straighten_test.cpp
+  geodesics/surface_projection_test.cpp
 )
 target_link_libraries(sketch_unit_tests PRIVATE sketch::sketch GTest::gtest_main)
 target_compile_definitions(sketch_unit_tests PRIVATE
