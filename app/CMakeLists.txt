@@ -64,6 +64,7 @@ add_library(sketch_gui STATIC
   gui/camera_controller.cpp
   gui/closed_curves.cpp
   gui/derived_curves.cpp
+  gui/distance_view.cpp
   gui/document_commands.cpp
   gui/document_files.cpp
   gui/geodesic_tool.cpp

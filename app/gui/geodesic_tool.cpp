@@ -12,6 +12,7 @@
 
 #include "annotation_commands.h"
 #include "geodesic/windowed_path.h"
+#include "scan_loading.h"
 #include "scene_actors.h"
 #include "session.h"
 #include "sketch/annotations/markup_pointer.h"
@@ -75,9 +76,13 @@ GeodesicTool::~GeodesicTool() {
 }
 
 std::shared_ptr<const EdgeGraph> GeodesicTool::graph(int surface) {
-  const TriangleMesh* mesh = &session_.scene().mesh(surface);
-  std::shared_ptr<const EdgeGraph>& g = graphs_[mesh];
-  if (!g) g = std::make_shared<const EdgeGraph>(*mesh);
+  const std::shared_ptr<const TriangleMesh>& mesh =
+      session_.scans().at(static_cast<std::size_t>(surface)).mesh;
+  auto& [kept, g] = graphs_[mesh.get()];
+  if (!g) {
+    kept = mesh;
+    g = std::make_shared<const EdgeGraph>(*mesh);
+  }
   return g;
 }
 

@@ -79,8 +79,11 @@ class GeodesicTool : public QObject {
   bool solving_ = false;                 ///< a solve started whose result is not in yet
   QString failure_;                      ///< why the exact path failed, for finish()
   QFutureWatcher<std::shared_ptr<Solve>>* watcher_;
-  /// Each mesh's edge graph, by the mesh it was built from.
-  std::map<const TriangleMesh*, std::shared_ptr<const EdgeGraph>> graphs_;
+  /// Each mesh's edge graph, by the mesh it was built from, holding that mesh (so no other mesh
+  /// can come to live at that address while the entry is kept).
+  std::map<const TriangleMesh*,
+           std::pair<std::shared_ptr<const TriangleMesh>, std::shared_ptr<const EdgeGraph>>>
+      graphs_;
   vtkActor* actor_;
   vtkPolyData* line_;
 };

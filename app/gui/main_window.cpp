@@ -24,6 +24,7 @@
 #include "annotations_panel.h"
 #include "closed_curves.h"
 #include "derived_curves.h"
+#include "distance_view.h"
 #include "document_commands.h"
 #include "document_files.h"
 #include "geodesic_tool.h"
@@ -64,6 +65,10 @@ MainWindow::MainWindow()
       this);
   landmark_tool_ = new LandmarkTool(*session_, *view_, this);
   geodesic_tool_ = new GeodesicTool(*session_, *view_, this);
+  distance_view_ = new DistanceView(*session_, *view_, this);
+  connect(distance_view_, &DistanceView::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 10000); });
+  connect(session_.get(), &Session::meshes_changed, distance_view_, &DistanceView::hide);
   landmarks_panel_ = new LandmarksPanel(*landmark_tool_, this);
   annotations_panel_ = new AnnotationsPanel(*session_, this);
   closed_curves_ = new ClosedCurves(*session_, this);
@@ -292,6 +297,9 @@ void MainWindow::build_menus() {
         view_->render();
       },
       QKeySequence(Qt::Key_Home));
+  view->addAction(tr("&Distance from selection"), this,
+                  [this] { distance_view_->show_from(selected_annotation()); });
+  view->addAction(tr("&Hide distance"), this, [this] { distance_view_->hide(); });
   const std::pair<QString, ViewPreset> presets[] = {{tr("&Front"), ViewPreset::front},
                                                     {tr("&Side"), ViewPreset::right},
                                                     {tr("&Top"), ViewPreset::top},

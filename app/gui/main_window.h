@@ -26,6 +26,7 @@ class PlaneGizmo;
 class TabletInput;
 class LandmarkTool;
 class GeodesicTool;
+class DistanceView;
 class LandmarksPanel;
 class AnnotationsPanel;
 class ClosedCurves;
@@ -45,6 +46,7 @@ class MainWindow : public QMainWindow {
   PlanePanel& plane_panel() { return *plane_panel_; }
   LandmarkTool& landmark_tool() { return *landmark_tool_; }
   GeodesicTool& geodesic_tool() { return *geodesic_tool_; }
+  DistanceView& distance_view() { return *distance_view_; }
   LandmarksPanel& landmarks_panel() { return *landmarks_panel_; }
   AnnotationsPanel& annotations_panel() { return *annotations_panel_; }
   /// The annotation selected in the Annotations panel, else the stroke selected in the Strokes
@@ -94,6 +96,7 @@ class MainWindow : public QMainWindow {
   PlanePanel* plane_panel_;
   LandmarkTool* landmark_tool_;
   GeodesicTool* geodesic_tool_;
+  DistanceView* distance_view_;
   LandmarksPanel* landmarks_panel_;
   AnnotationsPanel* annotations_panel_;
   ClosedCurves* closed_curves_;

@@ -1,17 +1,26 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Geodesic tool on the bundled scan, with real clicks and keys under a virtual X server: a
-// geodesic and a Line between the same two points, the geodesic no shorter than the chord and
+// Geodesics in the app, with real clicks and keys under a virtual X server: a distance field
+// from a landmark on a sphere against the great circle; the Geodesic tool on the bundled scan,
+// a geodesic and a Line between the same two points, the geodesic no shorter than the chord and
 // equal to what the measurements table computes for the line; the README's picture of both.
+#include <QAction>
 #include <QDir>
 #include <QDockWidget>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTableWidget>
+#include <QTemporaryDir>
 #include <QTest>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
+#include "annotations_panel.h"
 #include "app_test_input.h"
+#include "app_test_support.h"
+#include "app_test_window.h"
+#include "distance_view.h"
 #include "document_files.h"
 #include "geodesic/surface_distances.h"
 #include "geodesic_tool.h"
@@ -50,6 +59,45 @@ std::optional<std::pair<QPointF, SurfaceHit>> on_scan(MainWindow& w, double fx, 
 class GeodesicAppTest : public QObject {
   Q_OBJECT
  private slots:
+  void aDistanceFieldFromALandmarkOnASphere() {
+    QTemporaryDir dir;
+    const QString sphere = testing::write_unit_sphere(dir.path() + "/sphere.off", 48, 96);
+    auto w = testing::window_on(sphere);
+    QWidget* v = &w->view();
+    QTest::keyClick(w.get(), Qt::Key_L);
+    click(v, QPointF(0.5 * v->width(), 0.5 * v->height()));
+    const Document& doc = w->session().document();
+    QCOMPARE(doc.markups.size(), std::size_t{1});
+    const Vec3d landmark = doc.markups[0].points[0].position->point;
+    w->annotations_panel().select_id(doc.markups[0].info.id);
+    QAction* show = nullptr;
+    for (QAction* a : w->findChildren<QAction*>())
+      if (a->text() == "&Distance from selection") show = a;
+    QVERIFY(show);
+    show->trigger();
+    DistanceView& field = w->distance_view();
+    field.wait();
+    QVERIFY(field.shown());
+    // One distance per vertex: the great circle's arc from the landmark, within the heat
+    // method's error on this tessellation (a few percent; the source moves to a vertex).
+    const TriangleMesh& mesh = w->session().scene().mesh(0);
+    QCOMPARE(field.distances().size(), mesh.positions.size());
+    double worst = 0;
+    for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
+      const Vec3d p(mesh.positions[i]);
+      const double arc = std::acos(std::clamp(dot(normalize(p), normalize(landmark)), -1.0, 1.0));
+      QVERIFY(std::isfinite(field.distances()[i]));
+      if (arc > 0.3) worst = std::max(worst, std::abs(field.distances()[i] - arc) / arc);
+    }
+    QVERIFY2(worst < 0.06, qPrintable(QString("worst relative error %1").arg(worst)));
+    // Iso-lines at a round spacing: about ten of them up to the far side (pi away).
+    QCOMPARE(field.spacing(), 0.5);
+    QVERIFY(field.iso_line_cells() > 100);
+    QVERIFY(w->statusBar()->currentMessage().contains("iso-lines every 0.5"));
+    field.hide();
+    QVERIFY(!field.shown());
+  }
+
   void aGeodesicBesideItsChordOnTheScan() {
     auto w = std::make_unique<MainWindow>();
     w->resize(1100, 760);
@@ -142,6 +190,29 @@ class GeodesicAppTest : public QObject {
         magenta += qRed(p) > 180 && qGreen(p) < 90 && qBlue(p) > 160;
       }
     QVERIFY2(gold > 40 && magenta > 40, qPrintable(QString("%1 %2").arg(gold).arg(magenta)));
+
+    // The distance from the line's two points over the scan, with its iso-lines.
+    w->annotations_panel().select_id(line.info.id);
+    DistanceView& field = w->distance_view();
+    QVERIFY(field.show_from(line.info.id));
+    field.wait();
+    QVERIFY(field.shown() && field.iso_line_cells() > 0);
+    QTest::qWait(100);
+    w->view().render();
+    const QImage coloured = w->grab().toImage();
+    QVERIFY(coloured.save(QString(SKETCH_ACTUAL_DIR) + "/distance-on-scan.png"));
+    if (qEnvironmentVariableIsSet("SKETCH3D_UPDATE_SCREENSHOTS"))
+      QVERIFY(coloured.save(QString(SKETCH_SOURCE_DIR) + "/docs/images/distance-on-scan.png"));
+    // The colour map shows: blue near the points, red far away (the far end of the tail).
+    const QImage map = w->view().grabFramebuffer().convertToFormat(QImage::Format_RGB32);
+    int near = 0, far = 0;
+    for (int y = 0; y < map.height(); ++y)
+      for (int x = 0; x < map.width(); ++x) {
+        const QRgb c = map.pixel(x, y);
+        near += qBlue(c) > qRed(c) + 80 && qBlue(c) > qGreen(c) + 40;
+        far += qRed(c) > qBlue(c) + 80 && qRed(c) > 150 && qGreen(c) < 200;
+      }
+    QVERIFY2(near > 500 && far > 50, qPrintable(QString("%1 %2").arg(near).arg(far)));
   }
 };
 
