@@ -254,8 +254,13 @@ std::vector<Support> leg(const GeodesicMesh& g, const MeshPoint& from, const Mes
 
 }  // namespace
 
-GeodesicPath shortest_path(const GeodesicMesh& mesh, std::span<const MeshPoint> stops,
-                           const PathFrame& frame) {
+namespace {
+
+/// The bound path through `stops`, leg i's supports (from stops[i] to stops[i + 1]) given by
+/// `leg_supports(i)`.
+template <class LegSupports>
+GeodesicPath assemble(const GeodesicMesh& mesh, std::span<const MeshPoint> stops,
+                      const PathFrame& frame, LegSupports&& leg_supports) {
   if (stops.size() < 2) throw GeodesicError("a path needs at least two points");
   const GeodesicMesh::Impl& m = mesh.impl();
   GeodesicPath out;
@@ -265,7 +270,7 @@ GeodesicPath shortest_path(const GeodesicMesh& mesh, std::span<const MeshPoint> 
   out.path.points.push_back(bind(mesh, first, f0, frame));
   Support previous = first;
   for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
-    const std::vector<Support> points = leg(mesh, stops[i], stops[i + 1], i);
+    const std::vector<Support> points = leg_supports(i);
     // points[0] is stops[i], already recorded (as the previous leg's end).
     for (std::size_t j = 1; j < points.size(); ++j) {
       Support here = points[j];
@@ -292,6 +297,58 @@ GeodesicPath shortest_path(const GeodesicMesh& mesh, std::span<const MeshPoint> 
   }
   out.length = out.path.length();
   return out;
+}
+
+}  // namespace
+
+GeodesicPath shortest_path(const GeodesicMesh& mesh, std::span<const MeshPoint> stops,
+                           const PathFrame& frame) {
+  return assemble(mesh, stops, frame,
+                  [&](std::size_t i) { return leg(mesh, stops[i], stops[i + 1], i); });
+}
+
+struct SourceTree::Impl {
+  const GeodesicMesh* mesh;
+  MeshPoint source;
+  std::unique_ptr<ShortestPath> tree;
+};
+
+SourceTree::SourceTree(const GeodesicMesh& mesh, const MeshPoint& source)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->mesh = &mesh;
+  impl_->source = source;
+  FaceIndex f;
+  Barycentric b;
+  support_of(mesh, source, &f, &b, "the fixed point");
+  // As in leg(): a source on an edge of its face is rooted 1e-10 (barycentric) inside it.
+  if (!(b[0] > 0 && b[1] > 0 && b[2] > 0)) {
+    constexpr double eps = 1e-10;
+    for (auto& x : b)
+      x = (1 - eps) * x + eps / 3;
+  }
+  impl_->tree = std::make_unique<ShortestPath>(mesh.impl().cgal);
+  impl_->tree->add_source_point(f, b);
+  impl_->tree->build_sequence_tree();
+}
+
+SourceTree::~SourceTree() = default;
+
+GeodesicPath SourceTree::path(const MeshPoint& other, bool other_first,
+                              const PathFrame& frame) const {
+  const GeodesicMesh& mesh = *impl_->mesh;
+  FaceIndex f;
+  Barycentric b;
+  support_of(mesh, other, &f, &b, "the moving point");
+  SupportVisitor visitor{mesh.impl().cgal, mesh.impl(), {}};
+  const auto result = impl_->tree->shortest_path_sequence_to_source_points(f, b, visitor);
+  if (result.first < 0 || visitor.points.empty())
+    throw GeodesicError("no path: the two points are on different connected parts of the mesh");
+  // The walk goes from `other` back to the source.
+  if (!other_first) std::reverse(visitor.points.begin(), visitor.points.end());
+  const MeshPoint stops[2] = {other_first ? other : impl_->source,
+                              other_first ? impl_->source : other};
+  return assemble(mesh, std::span<const MeshPoint>(stops, 2), frame,
+                  [&](std::size_t) { return visitor.points; });
 }
 
 GeodesicPath shortest_path(const GeodesicMesh& mesh, const MeshPoint& from, const MeshPoint& to,

@@ -82,6 +82,24 @@ struct GeodesicPath {
 GeodesicPath shortest_path(const GeodesicMesh& mesh, const MeshPoint& from, const MeshPoint& to,
                            const PathFrame& frame = {});
 
+/// CGAL's sequence tree grown from one fixed point over a GeodesicMesh, kept: the exact path
+/// from that point to any other is then a walk back through the tree, milliseconds, with no new
+/// solve. What dragging a point next to a fixed one needs. `mesh` must outlive it.
+class SourceTree {
+ public:
+  SourceTree(const GeodesicMesh& mesh, const MeshPoint& source);  ///< the slow part
+  ~SourceTree();
+  SourceTree(const SourceTree&) = delete;
+  SourceTree& operator=(const SourceTree&) = delete;
+  /// The exact path between the fixed point and `other` (the fixed point first, unless
+  /// `other_first`), bound as shortest_path() binds it. Throws GeodesicError as it does.
+  GeodesicPath path(const MeshPoint& other, bool other_first, const PathFrame& frame = {}) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
 /// The shortest path through `stops` in order (at least two): legs joined at the stops, each
 /// stop recorded once.
 GeodesicPath shortest_path(const GeodesicMesh& mesh, std::span<const MeshPoint> stops,

@@ -115,4 +115,106 @@ GeodesicPath windowed_shortest_path(const EdgeGraph& graph, const MeshAdjacency&
   return out;
 }
 
+struct MovingStop::Tree {
+  Vec3d focus;  ///< where the moving point was when the tree was built (mesh frame)
+  double bound = 0;
+  SubMesh window;
+  std::unique_ptr<GeodesicMesh> solver;
+  std::unique_ptr<SourceTree> tree;
+};
+
+MovingStop::MovingStop(const EdgeGraph& graph, const MeshAdjacency& adjacency,
+                       std::vector<MeshPoint> stops, std::size_t moving)
+    : graph_(graph), adjacency_(adjacency), stops_(std::move(stops)), moving_(moving) {
+  if (stops_.size() < 2 || moving_ >= stops_.size())
+    throw GeodesicError("a path needs at least two points");
+  fixed_legs_.resize(stops_.size() - 1);
+  trees_.resize(stops_.size());
+  for (std::size_t i = 0; i + 1 < stops_.size(); ++i)
+    if (i != moving_ && i + 1 != moving_) {
+      LegReport report;
+      fixed_legs_[i] = windowed_leg(graph_, adjacency_, stops_[i], stops_[i + 1], i, report);
+    }
+}
+
+MovingStop::~MovingStop() = default;
+
+void MovingStop::build(std::size_t neighbour, const MeshPoint& where) {
+  const TriangleMesh& mesh = graph_.mesh();
+  auto t = std::make_unique<Tree>();
+  const MeshPoint& fixed = stops_[neighbour];
+  const Vec3d a = local_position(mesh, fixed);
+  t->focus = local_position(mesh, where);
+  const std::optional<MeshPath> edges = edge_graph_path(graph_, fixed, where);
+  if (!edges)
+    throw GeodesicError("no path: the moving point and point " + std::to_string(neighbour + 1) +
+                        " are on different connected parts of the mesh");
+  const MeshPath pulled = shorten_path(mesh, adjacency_, *edges);
+  // Room to move: twice the path's length, and at least the window a still point would need.
+  t->bound = 2 * std::min(edges->length, pulled.length) + 1e-12;
+  double reach = 0;
+  const BBox box = mesh.bounds();
+  for (int c = 0; c < 8; ++c) {
+    const Vec3d corner((c & 1) ? box.upper.x : box.lower.x, (c & 2) ? box.upper.y : box.lower.y,
+                       (c & 4) ? box.upper.z : box.lower.z);
+    reach = std::max(reach, length(corner - a) + length(corner - t->focus));
+  }
+  t->bound = std::min(t->bound, reach);
+  t->window = sub_mesh(mesh, ellipsoid_window(mesh, a, t->focus, t->bound));
+  t->solver = std::make_unique<GeodesicMesh>(t->window.mesh);
+  const MeshPoint local{t->window.local_triangle(fixed.triangle), fixed.b1, fixed.b2};
+  if (!t->solver->holds(local.triangle))
+    throw GeodesicError("point " + std::to_string(neighbour + 1) +
+                        " is on a triangle the geodesic mesh left out (non-manifold)");
+  t->tree = std::make_unique<SourceTree>(*t->solver, local);
+  trees_[neighbour] = std::move(t);
+  ++trees_built_;
+}
+
+std::vector<MeshPoint> MovingStop::leg_to(std::size_t neighbour, const MeshPoint& where) {
+  const TriangleMesh& mesh = graph_.mesh();
+  const Vec3d x = local_position(mesh, where);
+  const bool other_first = neighbour > moving_;  // the leg runs from the moving point
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (!trees_[neighbour] || attempt > 0) build(neighbour, where);
+    Tree& t = *trees_[neighbour];
+    const MeshPoint local{t.window.local_triangle(where.triangle), where.b1, where.b2};
+    if (local.triangle < 0 || !t.solver->holds(local.triangle)) continue;  // left the window
+    GeodesicPath path;
+    try {
+      path = t.tree->path(local, other_first);
+    } catch (const GeodesicError&) {
+      if (attempt > 0) throw;
+      continue;
+    }
+    const bool whole = t.window.mesh.triangle_count() == mesh.triangle_count();
+    if (!(path.length + length(x - t.focus) <= t.bound) && !whole && attempt == 0) continue;
+    std::vector<MeshPoint> out;
+    out.reserve(path.path.points.size());
+    for (const SurfaceHit& h : path.path.points)
+      out.push_back({t.window.triangle_of[static_cast<std::size_t>(h.triangle)], h.b1, h.b2});
+    return out;
+  }
+  throw GeodesicError("the moving point is on a triangle the geodesic mesh left out");
+}
+
+GeodesicPath MovingStop::path_with(const MeshPoint& where, const PathFrame& frame) {
+  const TriangleMesh& mesh = graph_.mesh();
+  if (where.triangle < 0 || static_cast<std::size_t>(where.triangle) >= mesh.triangle_count() ||
+      !triangle_usable(mesh, static_cast<std::size_t>(where.triangle)))
+    throw GeodesicError("the moving point is on triangle " + std::to_string(where.triangle) +
+                        ", which is not a usable triangle of the mesh");
+  stops_[moving_] = where;
+  GeodesicPath out;
+  for (std::size_t i = 0; i + 1 < stops_.size(); ++i) {
+    const std::vector<MeshPoint> points =
+        i + 1 == moving_ ? leg_to(i, where)
+                         : (i == moving_ ? leg_to(i + 1, where) : fixed_legs_[i]);
+    for (std::size_t j = i == 0 ? 0 : 1; j < points.size(); ++j)
+      out.path.points.push_back(world_hit(mesh, points[j], frame.placement, frame.surface));
+  }
+  out.length = out.path.length();
+  return out;
+}
+
 }  // namespace sketch::geodesic

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -38,5 +39,40 @@ struct LegReport {
 GeodesicPath windowed_shortest_path(const EdgeGraph& graph, const MeshAdjacency& adjacency,
                                     std::span<const MeshPoint> stops, const PathFrame& frame = {},
                                     std::vector<LegReport>* legs = nullptr);
+
+/// The exact path through `stops` while stop `moving` is dragged: each fixed neighbour of it
+/// keeps a SourceTree on a window around it and the moving point, so each new position is a
+/// walk back through the trees (milliseconds), not a new solve. A tree's window (foci: the
+/// neighbour a and the point b0 it was built for, bound L) holds every path from a to x no
+/// longer than L - |x - b0|; the path found for x is the shortest when its length d meets
+/// d + |x - b0| <= L, and the tree is built again around x when it does not (or when x leaves
+/// the window). Legs between fixed stops are solved once. `graph` and `adjacency` must
+/// outlive it.
+class MovingStop {
+ public:
+  MovingStop(const EdgeGraph& graph, const MeshAdjacency& adjacency, std::vector<MeshPoint> stops,
+             std::size_t moving);
+  ~MovingStop();
+  MovingStop(const MovingStop&) = delete;
+  MovingStop& operator=(const MovingStop&) = delete;
+
+  /// The path with the moving stop at `where`, world points through `frame`. Throws
+  /// GeodesicError as windowed_shortest_path() does.
+  GeodesicPath path_with(const MeshPoint& where, const PathFrame& frame = {});
+  int trees_built() const { return trees_built_; }
+
+ private:
+  struct Tree;
+  std::vector<MeshPoint> leg_to(std::size_t neighbour, const MeshPoint& where);
+  void build(std::size_t neighbour, const MeshPoint& where);
+
+  const EdgeGraph& graph_;
+  const MeshAdjacency& adjacency_;
+  std::vector<MeshPoint> stops_;
+  std::size_t moving_;
+  std::vector<std::vector<MeshPoint>> fixed_legs_;  ///< leg i (stop i to i + 1), when fixed
+  std::vector<std::unique_ptr<Tree>> trees_;        ///< by neighbour stop, when adjacent
+  int trees_built_ = 0;
+};
 
 }  // namespace sketch::geodesic

@@ -117,24 +117,50 @@ void GeodesicTool::press(double x, double y) {
 
 void GeodesicTool::move(double x, double y) {
   if (!dragging_ || *dragging_ >= stops_.size()) return;
-  const auto hit = slide_point(session_.scene(), view_.camera(), x, y, stops_[*dragging_].surface);
+  const int surface = stops_[*dragging_].surface;
+  const auto hit = slide_point(session_.scene(), view_.camera(), x, y, surface);
   if (!hit || hit->triangle < 0) return;  // off its mesh: the point waits where it was
   stops_[*dragging_] = *hit;
+  // The exact path at once, from the trees kept for this drag; the preview and a solve in the
+  // background only where that fails.
+  if (stops_.size() >= 2 && !watcher_->isRunning()) {
+    try {
+      const Scene& scene = session_.scene();
+      if (!mover_) {
+        std::vector<MeshPoint> points;
+        for (const SurfaceHit& h : stops_)
+          points.push_back(mesh_point_of(h));
+        mover_ = std::make_unique<geodesic::MovingStop>(*graph(surface), scene.adjacency(surface),
+                                                        points, *dragging_);
+      }
+      ++generation_;
+      path_ = mover_->path_with(mesh_point_of(*hit), {scene.placement(surface), surface}).path;
+      exact_ = true;
+      failure_.clear();
+      show_path();
+      return;
+    } catch (const std::exception&) {
+      mover_.reset();
+    }
+  }
   solve();
 }
 
 void GeodesicTool::release() {
   dragging_.reset();
+  mover_.reset();
 }
 
 void GeodesicTool::remove_last() {
   if (stops_.empty()) return;
+  mover_.reset();
   stops_.pop_back();
   solve();
 }
 
 void GeodesicTool::cancel() {
   dragging_.reset();
+  mover_.reset();
   stops_.clear();
   solve();
 }

@@ -19,6 +19,10 @@
 #include "sketch/annotations/surface_path.h"
 #include "sketch/geodesics/edge_graph.h"
 
+namespace sketch::geodesic {
+class MovingStop;
+}
+
 class vtkActor;
 class vtkPolyData;
 
@@ -75,9 +79,11 @@ class GeodesicTool : public QObject {
   bool exact_ = false;
   int generation_ = 0;
   std::optional<std::size_t> dragging_;  ///< the point being dragged
-  bool exact_wanted_ = false;            ///< the points changed while a solve was running
-  bool solving_ = false;                 ///< a solve started whose result is not in yet
-  QString failure_;                      ///< why the exact path failed, for finish()
+  /// While dragging: the kept sequence trees that give the exact path at each move.
+  std::unique_ptr<geodesic::MovingStop> mover_;
+  bool exact_wanted_ = false;  ///< the points changed while a solve was running
+  bool solving_ = false;       ///< a solve started whose result is not in yet
+  QString failure_;            ///< why the exact path failed, for finish()
   QFutureWatcher<std::shared_ptr<Solve>>* watcher_;
   /// Each mesh's edge graph, by the mesh it was built from, holding that mesh (so no other mesh
   /// can come to live at that address while the entry is kept).

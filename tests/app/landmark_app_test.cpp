@@ -320,8 +320,10 @@ class LandmarkAppTest : public QObject {
     QVERIFY(exact.length() <= preview * (1 + 1e-9));
     // Dragging the second point: the path follows, the same number of points.
     send_mouse(v, QEvent::MouseButtonPress, centre(v, 90, -30), Qt::LeftButton);
-    for (int i = 1; i <= 6; ++i)
+    for (int i = 1; i <= 6; ++i) {
       send_mouse(v, QEvent::MouseMove, centre(v, 90 - 5 * i, -30 + 15 * i), Qt::LeftButton);
+      QVERIFY(tool.exact());  // at once, from the trees kept for the drag: no solve to wait for
+    }
     send_mouse(v, QEvent::MouseButtonRelease, centre(v, 60, 60), Qt::LeftButton);
     QCOMPARE(tool.stop_count(), std::size_t{2});
     tool.wait();

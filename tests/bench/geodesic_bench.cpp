@@ -6,6 +6,7 @@
 //   build/tests/bench/sketch_geodesic_bench --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <memory>
 #include <string>
@@ -91,6 +92,41 @@ void BM_ExactPathOnItsWindow(benchmark::State& state) {
   state.SetLabel(scan().label());
 }
 BENCHMARK(BM_ExactPathOnItsWindow)->Unit(benchmark::kMillisecond);
+
+/// Dragging the far point: the kept trees answer each move; the first move builds them.
+void BM_DragEventWithKeptTrees(benchmark::State& state) {
+  Scan& s = scan();
+  MovingStop drag(*s.graph, s.scene.adjacency(0), {s.a, s.b}, 1);
+  // Points near b, a few triangles apart: what one mouse move does.
+  const Vec3d b = s.scene.reattach(world_hit(*s.mesh, s.b, s.scene.placement(0), 0))->point;
+  const BBox box = s.mesh->bounds();
+  const double step = 0.003 * length(Vec3d(box.upper) - Vec3d(box.lower));
+  std::vector<MeshPoint> moves;
+  for (int i = 0; i < 8; ++i)
+    moves.push_back(mesh_point_of(
+        s.scene.snap(b + Vec3d{step * std::cos(0.8 * i), step * std::sin(0.8 * i), 0})->hit));
+  (void)drag.path_with(moves[0]);  // builds the trees
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const GeodesicPath path = drag.path_with(moves[i++ % moves.size()]);
+    benchmark::DoNotOptimize(path.length);
+  }
+  state.counters["trees_built"] = drag.trees_built();
+  state.SetLabel(scan().label());
+}
+BENCHMARK(BM_DragEventWithKeptTrees)->Unit(benchmark::kMillisecond);
+
+/// The first move of a drag: the trees built on a window twice the path's length.
+void BM_DragStartBuildsTheTrees(benchmark::State& state) {
+  Scan& s = scan();
+  for (auto _ : state) {
+    MovingStop drag(*s.graph, s.scene.adjacency(0), {s.a, s.b}, 1);
+    const GeodesicPath path = drag.path_with(s.b);
+    benchmark::DoNotOptimize(path.path.points.data());
+  }
+  state.SetLabel(scan().label());
+}
+BENCHMARK(BM_DragStartBuildsTheTrees)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 /// CGAL's own way, the whole mesh (the conversion is outside the loop): the baseline.
 void BM_ExactPathOnTheWholeMesh(benchmark::State& state) {

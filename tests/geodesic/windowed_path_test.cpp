@@ -98,6 +98,41 @@ TEST(WindowedGeodesic, ViaPointsAndPlacement) {
   EXPECT_TRUE(via_on_its_triangle);
 }
 
+TEST(MovingStop, EveryPositionGivesTheWindowedPath) {
+  const Fixture f(octa_sphere(40));
+  const EdgeGraph graph(*f.mesh);
+  const MeshAdjacency adjacency(*f.mesh);
+  const MeshPoint a = f.at(on_sphere(1.0, 0.2)), c = f.at(on_sphere(1.0, 1.4));
+  const MeshPoint b = f.at(on_sphere(0.8, 0.8));
+  MovingStop drag(graph, adjacency, {a, b, c}, 1);
+  EXPECT_EQ(drag.trees_built(), 0);
+  // Small moves of the middle point: the trees built at the first position serve them all.
+  for (int i = 0; i <= 10; ++i) {
+    const MeshPoint x = f.at(on_sphere(0.8 + 0.01 * i, 0.8 + 0.015 * i));
+    const GeodesicPath moved = drag.path_with(x);
+    const MeshPoint stops[] = {a, x, c};
+    const GeodesicPath reference = windowed_shortest_path(graph, adjacency, stops);
+    EXPECT_NEAR(moved.length, reference.length, 1e-9 * reference.length) << "position " << i;
+    expect_bound(*f.mesh, moved);
+  }
+  EXPECT_EQ(drag.trees_built(), 2);
+  // A move far out of the windows: the trees are built again there, and the path is still the
+  // shortest.
+  const MeshPoint far = f.at(on_sphere(2.2, 3.0));
+  const GeodesicPath moved = drag.path_with(far);
+  const MeshPoint stops[] = {a, far, c};
+  EXPECT_NEAR(moved.length, windowed_shortest_path(graph, adjacency, stops).length,
+              1e-9 * moved.length);
+  EXPECT_GT(drag.trees_built(), 2);
+  // The end stop moving: one tree, from its one neighbour.
+  MovingStop end(graph, adjacency, {a, b, c}, 2);
+  const MeshPoint y = f.at(on_sphere(1.1, 1.5));
+  const MeshPoint end_stops[] = {a, b, y};
+  EXPECT_NEAR(end.path_with(y).length, windowed_shortest_path(graph, adjacency, end_stops).length,
+              1e-9);
+  EXPECT_EQ(end.trees_built(), 1);
+}
+
 TEST(WindowedGeodesic, PartsApartAndBadPointsAreErrors) {
   TriangleMesh two = two_cubes_apart();
   const Fixture f(std::move(two));
