@@ -171,12 +171,16 @@ void MovingStop::build(std::size_t neighbour, const MeshPoint& where) {
   ++trees_built_;
 }
 
-std::vector<MeshPoint> MovingStop::leg_to(std::size_t neighbour, const MeshPoint& where) {
+std::optional<std::vector<MeshPoint>> MovingStop::leg_to(std::size_t neighbour,
+                                                         const MeshPoint& where, bool may_build) {
   const TriangleMesh& mesh = graph_.mesh();
   const Vec3d x = local_position(mesh, where);
   const bool other_first = neighbour > moving_;  // the leg runs from the moving point
   for (int attempt = 0; attempt < 2; ++attempt) {
-    if (!trees_[neighbour] || attempt > 0) build(neighbour, where);
+    if (!trees_[neighbour] || attempt > 0) {
+      if (!may_build) return std::nullopt;
+      build(neighbour, where);
+    }
     Tree& t = *trees_[neighbour];
     const MeshPoint local{t.window.local_triangle(where.triangle), where.b1, where.b2};
     if (local.triangle < 0 || !t.solver->holds(local.triangle)) continue;  // left the window
@@ -195,26 +199,46 @@ std::vector<MeshPoint> MovingStop::leg_to(std::size_t neighbour, const MeshPoint
       out.push_back({t.window.triangle_of[static_cast<std::size_t>(h.triangle)], h.b1, h.b2});
     return out;
   }
+  if (!may_build) return std::nullopt;
   throw GeodesicError("the moving point is on a triangle the geodesic mesh left out");
 }
 
-GeodesicPath MovingStop::path_with(const MeshPoint& where, const PathFrame& frame) {
+std::optional<GeodesicPath> MovingStop::assemble(const MeshPoint& where, const PathFrame& frame,
+                                                 bool may_build) {
   const TriangleMesh& mesh = graph_.mesh();
   if (where.triangle < 0 || static_cast<std::size_t>(where.triangle) >= mesh.triangle_count() ||
       !triangle_usable(mesh, static_cast<std::size_t>(where.triangle)))
     throw GeodesicError("the moving point is on triangle " + std::to_string(where.triangle) +
                         ", which is not a usable triangle of the mesh");
+  std::vector<std::vector<MeshPoint>> legs(stops_.size() - 1);
+  for (std::size_t i = 0; i + 1 < stops_.size(); ++i) {
+    std::optional<std::vector<MeshPoint>> leg =
+        i + 1 == moving_ ? leg_to(i, where, may_build)
+                         : (i == moving_ ? leg_to(i + 1, where, may_build) : fixed_legs_[i]);
+    if (!leg) return std::nullopt;
+    legs[i] = std::move(*leg);
+  }
   stops_[moving_] = where;
   GeodesicPath out;
-  for (std::size_t i = 0; i + 1 < stops_.size(); ++i) {
-    const std::vector<MeshPoint> points =
-        i + 1 == moving_ ? leg_to(i, where)
-                         : (i == moving_ ? leg_to(i + 1, where) : fixed_legs_[i]);
-    for (std::size_t j = i == 0 ? 0 : 1; j < points.size(); ++j)
-      out.path.points.push_back(world_hit(mesh, points[j], frame.placement, frame.surface));
-  }
+  for (std::size_t i = 0; i < legs.size(); ++i)
+    for (std::size_t j = i == 0 ? 0 : 1; j < legs[i].size(); ++j)
+      out.path.points.push_back(world_hit(mesh, legs[i][j], frame.placement, frame.surface));
   out.length = out.path.length();
   return out;
+}
+
+GeodesicPath MovingStop::path_with(const MeshPoint& where, const PathFrame& frame) {
+  return *assemble(where, frame, true);
+}
+
+std::optional<GeodesicPath> MovingStop::path_from_trees(const MeshPoint& where,
+                                                        const PathFrame& frame) {
+  return assemble(where, frame, false);
+}
+
+void MovingStop::prepare(const MeshPoint& where) {
+  for (std::size_t n : {moving_ - 1, moving_ + 1})  // moving_ - 1 wraps round for stop 0
+    if (n < stops_.size()) build(n, where);
 }
 
 }  // namespace sketch::geodesic

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -56,14 +57,24 @@ class MovingStop {
   MovingStop(const MovingStop&) = delete;
   MovingStop& operator=(const MovingStop&) = delete;
 
-  /// The path with the moving stop at `where`, world points through `frame`. Throws
-  /// GeodesicError as windowed_shortest_path() does.
+  /// The path with the moving stop at `where`, world points through `frame`, the trees built
+  /// or built again as needed. Throws GeodesicError as windowed_shortest_path() does.
   GeodesicPath path_with(const MeshPoint& where, const PathFrame& frame = {});
+  /// The same from the trees as they are, building none (milliseconds): nothing when a tree
+  /// is missing, or does not hold the path for `where`.
+  std::optional<GeodesicPath> path_from_trees(const MeshPoint& where, const PathFrame& frame = {});
+  /// Builds the trees around the moving stop at `where` (the slow part; any one thread).
+  void prepare(const MeshPoint& where);
   int trees_built() const { return trees_built_; }
 
  private:
   struct Tree;
-  std::vector<MeshPoint> leg_to(std::size_t neighbour, const MeshPoint& where);
+  /// Leg between the moving stop at `where` and `neighbour`; nothing when the tree cannot give
+  /// it and `may_build` is false.
+  std::optional<std::vector<MeshPoint>> leg_to(std::size_t neighbour, const MeshPoint& where,
+                                               bool may_build);
+  std::optional<GeodesicPath> assemble(const MeshPoint& where, const PathFrame& frame,
+                                       bool may_build);
   void build(std::size_t neighbour, const MeshPoint& where);
 
   const EdgeGraph& graph_;

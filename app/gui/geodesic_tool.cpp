@@ -21,6 +21,15 @@
 
 namespace sketch::gui {
 
+/// The trees of one drag: a copy of the scene (keeping the mesh and its adjacency alive), the
+/// edge graph, and the MovingStop built over them.
+struct GeodesicTool::DragTrees {
+  Scene scene;
+  std::shared_ptr<const EdgeGraph> graph;
+  std::unique_ptr<geodesic::MovingStop> stop;
+  int serial = 0;
+};
+
 /// One exact solve, run on a worker thread: it holds a copy of the scene (which keeps the mesh,
 /// its adjacency and edge graph alive) and its own copy of the points.
 struct GeodesicTool::Solve {
@@ -38,6 +47,7 @@ GeodesicTool::GeodesicTool(Session& session, SketchView& view, QObject* parent)
       session_(session),
       view_(view),
       watcher_(new QFutureWatcher<std::shared_ptr<Solve>>(this)),
+      trees_watcher_(new QFutureWatcher<std::shared_ptr<DragTrees>>(this)),
       actor_(vtkActor::New()),
       line_(vtkPolyData::New()) {
   vtkNew<vtkPolyDataMapper> mapper;
@@ -48,6 +58,10 @@ GeodesicTool::GeodesicTool(Session& session, SketchView& view, QObject* parent)
   actor_->GetProperty()->LightingOff();
   actor_->VisibilityOff();
   view_.renderer()->AddActor(actor_);
+  connect(trees_watcher_, &QFutureWatcher<std::shared_ptr<DragTrees>>::finished, this, [this] {
+    const std::shared_ptr<DragTrees> done = trees_watcher_->result();
+    if (done && done->stop && done->serial == drag_serial_ && dragging_) trees_ = done;
+  });
   connect(watcher_, &QFutureWatcher<std::shared_ptr<Solve>>::finished, this, [this] {
     const std::shared_ptr<Solve> done = watcher_->result();
     solving_ = false;
@@ -70,6 +84,7 @@ GeodesicTool::GeodesicTool(Session& session, SketchView& view, QObject* parent)
 
 GeodesicTool::~GeodesicTool() {
   watcher_->waitForFinished();
+  trees_watcher_->waitForFinished();
   view_.renderer()->RemoveActor(actor_);
   actor_->Delete();
   line_->Delete();
@@ -98,7 +113,11 @@ void GeodesicTool::press(double x, double y) {
       dragging_ = i;
     }
   }
-  if (dragging_) return;
+  if (dragging_) {
+    ++drag_serial_;
+    build_trees();  // ready, with luck, before the first move
+    return;
+  }
   const Scene& scene = session_.scene();
   StrokeSettings settings = session_.settings;
   settings.placement = Placement::meshes;  // a geodesic runs over a mesh
@@ -115,52 +134,73 @@ void GeodesicTool::press(double x, double y) {
   solve();
 }
 
+void GeodesicTool::build_trees() {
+  if (trees_watcher_->isRunning() || !dragging_ || stops_.size() < 2) return;
+  const int surface = stops_[*dragging_].surface;
+  auto job = std::make_shared<DragTrees>();
+  job->scene = session_.scene();
+  job->graph = graph(surface);
+  job->serial = drag_serial_;
+  std::vector<MeshPoint> points;
+  for (const SurfaceHit& h : stops_)
+    points.push_back(mesh_point_of(h));
+  const std::size_t moving = *dragging_;
+  trees_watcher_->setFuture(QtConcurrent::run([job, points, moving, surface] {
+    try {
+      job->stop = std::make_unique<geodesic::MovingStop>(*job->graph, job->scene.adjacency(surface),
+                                                         points, moving);
+      job->stop->prepare(points[moving]);
+    } catch (const std::exception&) {
+      job->stop.reset();  // the drag goes on with the preview and the solves
+    }
+    return job;
+  }));
+}
+
 void GeodesicTool::move(double x, double y) {
   if (!dragging_ || *dragging_ >= stops_.size()) return;
   const int surface = stops_[*dragging_].surface;
   const auto hit = slide_point(session_.scene(), view_.camera(), x, y, surface);
   if (!hit || hit->triangle < 0) return;  // off its mesh: the point waits where it was
   stops_[*dragging_] = *hit;
-  // The exact path at once, from the trees kept for this drag; the preview and a solve in the
-  // background only where that fails.
-  if (stops_.size() >= 2 && !watcher_->isRunning()) {
+  // The exact path at once from the drag's trees when they hold it; otherwise the preview and
+  // a solve in the background, and the trees built again around the point.
+  if (trees_) {
     try {
       const Scene& scene = session_.scene();
-      if (!mover_) {
-        std::vector<MeshPoint> points;
-        for (const SurfaceHit& h : stops_)
-          points.push_back(mesh_point_of(h));
-        mover_ = std::make_unique<geodesic::MovingStop>(*graph(surface), scene.adjacency(surface),
-                                                        points, *dragging_);
+      if (auto exact = trees_->stop->path_from_trees(mesh_point_of(*hit),
+                                                     {scene.placement(surface), surface})) {
+        ++generation_;  // a solve still running is for older points
+        path_ = std::move(exact->path);
+        exact_ = true;
+        failure_.clear();
+        show_path();
+        return;
       }
-      ++generation_;
-      path_ = mover_->path_with(mesh_point_of(*hit), {scene.placement(surface), surface}).path;
-      exact_ = true;
-      failure_.clear();
-      show_path();
-      return;
     } catch (const std::exception&) {
-      mover_.reset();
     }
+    trees_.reset();
   }
   solve();
+  build_trees();
 }
 
 void GeodesicTool::release() {
   dragging_.reset();
-  mover_.reset();
+  trees_.reset();
+  ++drag_serial_;
 }
 
 void GeodesicTool::remove_last() {
   if (stops_.empty()) return;
-  mover_.reset();
+  trees_.reset();
   stops_.pop_back();
   solve();
 }
 
 void GeodesicTool::cancel() {
   dragging_.reset();
-  mover_.reset();
+  trees_.reset();
   stops_.clear();
   solve();
 }
@@ -235,6 +275,8 @@ void GeodesicTool::start_exact() {
 }
 
 void GeodesicTool::wait() {
+  trees_watcher_->waitForFinished();
+  QCoreApplication::processEvents();
   while (solving_) {
     watcher_->waitForFinished();
     QCoreApplication::processEvents();  // delivers finished(), which may start the next solve

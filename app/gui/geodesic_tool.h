@@ -79,8 +79,13 @@ class GeodesicTool : public QObject {
   bool exact_ = false;
   int generation_ = 0;
   std::optional<std::size_t> dragging_;  ///< the point being dragged
-  /// While dragging: the kept sequence trees that give the exact path at each move.
-  std::unique_ptr<geodesic::MovingStop> mover_;
+  /// While dragging: the kept sequence trees that give the exact path at each move, built on a
+  /// worker thread when the drag starts (and again around the point when it leaves them).
+  struct DragTrees;
+  void build_trees();
+  std::shared_ptr<DragTrees> trees_;
+  QFutureWatcher<std::shared_ptr<DragTrees>>* trees_watcher_;
+  int drag_serial_ = 0;
   bool exact_wanted_ = false;  ///< the points changed while a solve was running
   bool solving_ = false;       ///< a solve started whose result is not in yet
   QString failure_;            ///< why the exact path failed, for finish()

@@ -320,6 +320,7 @@ class LandmarkAppTest : public QObject {
     QVERIFY(exact.length() <= preview * (1 + 1e-9));
     // Dragging the second point: the path follows, the same number of points.
     send_mouse(v, QEvent::MouseButtonPress, centre(v, 90, -30), Qt::LeftButton);
+    tool.wait();  // the drag's trees, built on a worker thread from the press
     for (int i = 1; i <= 6; ++i) {
       send_mouse(v, QEvent::MouseMove, centre(v, 90 - 5 * i, -30 + 15 * i), Qt::LeftButton);
       QVERIFY(tool.exact());  // at once, from the trees kept for the drag: no solve to wait for

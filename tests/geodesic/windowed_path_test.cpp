@@ -124,6 +124,19 @@ TEST(MovingStop, EveryPositionGivesTheWindowedPath) {
   EXPECT_NEAR(moved.length, windowed_shortest_path(graph, adjacency, stops).length,
               1e-9 * moved.length);
   EXPECT_GT(drag.trees_built(), 2);
+  // Without building: nothing until prepare() has built the trees, then the same paths, and
+  // nothing again for a point the trees do not hold.
+  MovingStop kept(graph, adjacency, {a, b, c}, 1);
+  EXPECT_FALSE(kept.path_from_trees(b));
+  kept.prepare(b);
+  EXPECT_EQ(kept.trees_built(), 2);
+  const auto near = kept.path_from_trees(f.at(on_sphere(0.85, 0.85)));
+  ASSERT_TRUE(near);
+  const MeshPoint near_stops[] = {a, f.at(on_sphere(0.85, 0.85)), c};
+  EXPECT_NEAR(near->length, windowed_shortest_path(graph, adjacency, near_stops).length,
+              1e-9 * near->length);
+  EXPECT_FALSE(kept.path_from_trees(far));
+  EXPECT_EQ(kept.trees_built(), 2);
   // The end stop moving: one tree, from its one neighbour.
   MovingStop end(graph, adjacency, {a, b, c}, 2);
   const MeshPoint y = f.at(on_sphere(1.1, 1.5));
