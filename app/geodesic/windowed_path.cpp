@@ -44,14 +44,7 @@ std::vector<MeshPoint> windowed_leg(const EdgeGraph& graph, const MeshAdjacency&
   const Vec3d a = local_position(mesh, from), b = local_position(mesh, to);
   // A little over the edge path's length: rounding must not drop a triangle it runs through.
   double bound = std::min(edges->length, pulled.length) * (1 + 1e-9) + 1e-12;
-  // A window of this bound or more holds every usable triangle: the mesh's farthest corner.
-  double reach = 0;
-  const BBox box = mesh.bounds();
-  for (int c = 0; c < 8; ++c) {
-    const Vec3d corner((c & 1) ? box.upper.x : box.lower.x, (c & 2) ? box.upper.y : box.lower.y,
-                       (c & 4) ? box.upper.z : box.lower.z);
-    reach = std::max(reach, length(corner - a) + length(corner - b));
-  }
+  const double reach = whole_mesh_bound(mesh, a, b);  // a window this wide is the whole mesh
   for (;;) {
     ++report.windows;
     start = std::chrono::steady_clock::now();
@@ -152,14 +145,7 @@ void MovingStop::build(std::size_t neighbour, const MeshPoint& where) {
   const MeshPath pulled = shorten_path(mesh, adjacency_, *edges);
   // Room to move: twice the path's length, and at least the window a still point would need.
   t->bound = 2 * std::min(edges->length, pulled.length) + 1e-12;
-  double reach = 0;
-  const BBox box = mesh.bounds();
-  for (int c = 0; c < 8; ++c) {
-    const Vec3d corner((c & 1) ? box.upper.x : box.lower.x, (c & 2) ? box.upper.y : box.lower.y,
-                       (c & 4) ? box.upper.z : box.lower.z);
-    reach = std::max(reach, length(corner - a) + length(corner - t->focus));
-  }
-  t->bound = std::min(t->bound, reach);
+  t->bound = std::min(t->bound, whole_mesh_bound(mesh, a, t->focus));
   t->window = sub_mesh(mesh, ellipsoid_window(mesh, a, t->focus, t->bound));
   t->solver = std::make_unique<GeodesicMesh>(t->window.mesh);
   const MeshPoint local{t->window.local_triangle(fixed.triangle), fixed.b1, fixed.b2};

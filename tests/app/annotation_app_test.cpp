@@ -43,10 +43,7 @@ void drag_loop(QWidget* v, double gap) {
     const double a = 2 * std::numbers::pi * (1 - gap) * i / n;
     return QPointF(cx + rx * std::cos(a), cy + ry * std::sin(a));
   };
-  send_mouse(v, QEvent::MouseButtonPress, point(0), Qt::LeftButton);
-  for (int i = 1; i <= n; ++i)
-    send_mouse(v, QEvent::MouseMove, point(i), Qt::LeftButton);
-  send_mouse(v, QEvent::MouseButtonRelease, point(n), Qt::LeftButton);
+  sketch::testing::drag_through(v, n, point);
 }
 
 /// The area of a mesh's triangles, in world units.

@@ -22,4 +22,14 @@ inline void click(QWidget* w, QPointF pos) {
   send_mouse(w, QEvent::MouseButtonRelease, pos, Qt::LeftButton);
 }
 
+/// A left-button drag through point(0), point(1), ..., point(n): pressed at the first, moved
+/// through the others, released at the last (a stroke drawn with the mouse).
+template <class Point>
+void drag_through(QWidget* w, int n, Point&& point) {
+  send_mouse(w, QEvent::MouseButtonPress, point(0), Qt::LeftButton);
+  for (int i = 1; i <= n; ++i)
+    send_mouse(w, QEvent::MouseMove, point(i), Qt::LeftButton);
+  send_mouse(w, QEvent::MouseButtonRelease, point(n), Qt::LeftButton);
+}
+
 }  // namespace sketch::testing

@@ -377,10 +377,7 @@ class LandmarkAppTest : public QObject {
       return centre(v, (t - 0.5) * 0.3 * v->width(),
                     0.05 * v->height() * std::sin(3 * 2 * std::numbers::pi * t));
     };
-    send_mouse(v, QEvent::MouseButtonPress, point(0), Qt::LeftButton);
-    for (int i = 1; i <= n; ++i)
-      send_mouse(v, QEvent::MouseMove, point(i), Qt::LeftButton);
-    send_mouse(v, QEvent::MouseButtonRelease, point(n), Qt::LeftButton);
+    sketch::testing::drag_through(v, n, point);
     states.push_back(json_of(session));
     QCOMPARE(session.document().strokes.size(), std::size_t{1});
     const SurfacePath drawn = session.document().strokes[0].paths.at(0);
@@ -454,10 +451,7 @@ class LandmarkAppTest : public QObject {
       const double t = 1.5 * std::numbers::pi * i / n;
       return centre(v, 0.12 * v->width() * std::cos(t), 0.12 * v->height() * std::sin(t));
     };
-    send_mouse(v, QEvent::MouseButtonPress, point(0), Qt::LeftButton);
-    for (int i = 1; i <= n; ++i)
-      send_mouse(v, QEvent::MouseMove, point(i), Qt::LeftButton);
-    send_mouse(v, QEvent::MouseButtonRelease, point(n), Qt::LeftButton);
+    sketch::testing::drag_through(v, n, point);
     states.push_back(json_of(session));
     QCOMPARE(session.document().strokes.size(), std::size_t{1});
     QVERIFY(!session.document().strokes[0].closed);

@@ -63,10 +63,7 @@ void drag_loop(QWidget* v, double cx, double cy, double rx, double ry) {
     const double a = 2 * std::numbers::pi * 0.995 * i / n;
     return QPointF((cx + rx * std::cos(a)) * v->width(), (cy + ry * std::sin(a)) * v->height());
   };
-  send_mouse(v, QEvent::MouseButtonPress, point(0), Qt::LeftButton);
-  for (int i = 1; i <= n; ++i)
-    send_mouse(v, QEvent::MouseMove, point(i), Qt::LeftButton);
-  send_mouse(v, QEvent::MouseButtonRelease, point(n), Qt::LeftButton);
+  sketch::testing::drag_through(v, n, point);
 }
 
 /// Where the ray through (fx, fy) (fractions of the view) meets a mesh of the scene.

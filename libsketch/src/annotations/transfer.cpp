@@ -158,34 +158,26 @@ class Transfer {
   std::optional<SurfacePath> join(const std::vector<Moved>& points, bool closed, bool strict) {
     std::vector<Moved> out;
     std::size_t straight = 0;
-    for (const Moved& b : points) {
-      if (!out.empty()) {
-        const Moved a = out.back();
-        if (a.on_new && b.on_new && a.hit.triangle != b.hit.triangle) {
-          if (auto steps = walk(a.hit, b.hit)) {
-            for (std::size_t i = 1; i + 1 < steps->size(); ++i)
-              out.push_back({(*steps)[i], true});
-          } else if (strict) {
-            return std::nullopt;
-          } else {
-            ++straight;
-          }
-        }
+    // Appends the walk from out.back() to b (without either end); false when it cannot be
+    // walked and `strict`.
+    const auto walk_to = [&](const Moved& b) {
+      const Moved a = out.back();
+      if (!a.on_new || !b.on_new || a.hit.triangle == b.hit.triangle) return true;
+      if (auto steps = walk(a.hit, b.hit)) {
+        for (std::size_t i = 1; i + 1 < steps->size(); ++i)
+          out.push_back({(*steps)[i], true});
+        return true;
       }
+      ++straight;
+      return !strict;
+    };
+    for (const Moved& b : points) {
+      if (!out.empty() && !walk_to(b)) return std::nullopt;
       out.push_back(b);
     }
     if (closed && out.size() > 1) {
-      const Moved a = out.back(), b = out.front();
-      if (a.on_new && b.on_new && a.hit.triangle != b.hit.triangle) {
-        if (auto steps = walk(a.hit, b.hit)) {
-          for (std::size_t i = 1; i + 1 < steps->size(); ++i)
-            out.push_back({(*steps)[i], true});
-        } else if (strict) {
-          return std::nullopt;
-        } else {
-          ++straight;
-        }
-      }
+      const Moved first = out.front();  // a copy: walk_to appends to `out`
+      if (!walk_to(first)) return std::nullopt;
     }
     report_.straight_joins += straight;
     SurfacePath path;

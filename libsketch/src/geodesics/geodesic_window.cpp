@@ -42,6 +42,18 @@ std::vector<std::uint32_t> ellipsoid_window(const TriangleMesh& mesh, const Vec3
   return out;
 }
 
+double whole_mesh_bound(const TriangleMesh& mesh, const Vec3d& a, const Vec3d& b) {
+  // |x - a| + |x - b| is convex, so its largest value over the box is at a corner.
+  double reach = 0;
+  const BBox box = mesh.bounds();
+  for (int c = 0; c < 8; ++c) {
+    const Vec3d corner((c & 1) ? box.upper.x : box.lower.x, (c & 2) ? box.upper.y : box.lower.y,
+                       (c & 4) ? box.upper.z : box.lower.z);
+    reach = std::max(reach, length(corner - a) + length(corner - b));
+  }
+  return reach;
+}
+
 std::int64_t SubMesh::local_triangle(std::int64_t whole) const {
   if (whole < 0 || static_cast<std::size_t>(whole) >= local_of_.size()) return -1;
   return local_of_[static_cast<std::size_t>(whole)];

@@ -18,8 +18,10 @@ SurfaceHit world_hit(const TriangleMesh& mesh, const MeshPoint& p, const AffineT
   hit.triangle = p.triangle;
   hit.b1 = p.b1;
   hit.b2 = p.b2;
-  hit.point = placement.apply_point(p0 * (1 - p.b1 - p.b2) + p1 * p.b1 + p2 * p.b2);
-  hit.normal = normalize(placement.apply_normal(cross(p1 - p0, p2 - p0)));
+  hit.point = placement.apply_point(local_position(mesh, p));
+  const Vec3d n = placement.apply_normal(cross(p1 - p0, p2 - p0));
+  const double len = length(n);
+  hit.normal = len > 0 ? n / len : Vec3d{0, 0, 0};  // a degenerate triangle has none
   return hit;
 }
 

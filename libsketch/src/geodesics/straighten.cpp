@@ -19,8 +19,7 @@ SurfacePath straighten(const Scene& scene, const SurfacePath& path) {
         !triangle_usable(mesh, static_cast<std::size_t>(h.triangle)))
       throw PathError("the curve leaves its mesh (it runs over another surface too)");
   // Sampled points are joined over the surface first; the pulling takes out the zig-zags.
-  const EdgeGraph graph(mesh);
-  const MeshPath along = join_over_surface(scene, surface, graph, path.points, false);
+  const MeshPath along = join_over_surface(scene, surface, path.points, false);
   const MeshPath taut = shorten_path(mesh, scene.adjacency(surface), along);
   SurfacePath out;
   out.points.reserve(taut.points.size());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/geodesics/surface_join.h"
 
+#include <optional>
 #include <string>
 
 #include "sketch/annotations/surface_path.h"
@@ -9,9 +10,10 @@
 
 namespace sketch {
 
-MeshPath join_over_surface(const Scene& scene, int surface, const EdgeGraph& graph,
-                           std::span<const SurfaceHit> points, bool pull_joins) {
+MeshPath join_over_surface(const Scene& scene, int surface, std::span<const SurfaceHit> points,
+                           bool pull_joins) {
   const TriangleMesh& mesh = scene.mesh(surface);
+  std::optional<EdgeGraph> graph;
   const BBox box = mesh.bounds();
   const double tolerance = 1e-9 * (1 + length(Vec3d(box.upper) - Vec3d(box.lower)));
   MeshPath along;
@@ -23,7 +25,8 @@ MeshPath join_over_surface(const Scene& scene, int surface, const EdgeGraph& gra
         closest_on_triangle(local_position(mesh, from), Vec3d(mesh.positions[t[0]]),
                             Vec3d(mesh.positions[t[1]]), Vec3d(mesh.positions[t[2]]));
     if (c.distance2 > tolerance * tolerance) {
-      const auto joined = edge_graph_path(graph, from, to);
+      if (!graph) graph.emplace(mesh);
+      const auto joined = edge_graph_path(*graph, from, to);
       if (!joined)
         throw PathError("points " + std::to_string(i) + " and " + std::to_string(i + 1) +
                         " are on parts of the mesh no path joins");

@@ -29,8 +29,7 @@ ProjectedPath project_onto_surface(const Scene& scene, const SurfacePath& path,
   }
   if (path.closed) snapped.push_back(snapped.front());
   const TriangleMesh& mesh = scene.mesh(out.surface);
-  const EdgeGraph graph(mesh);
-  const MeshPath joined = join_over_surface(scene, out.surface, graph, snapped, true);
+  const MeshPath joined = join_over_surface(scene, out.surface, snapped, true);
   for (const MeshPoint& p : joined.points)
     out.path.points.push_back(world_hit(mesh, p, scene.placement(out.surface), out.surface));
   if (path.closed) {

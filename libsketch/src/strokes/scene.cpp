@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "sketch/strokes/scene.h"
 
+#include "sketch/geodesics/mesh_point.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -103,23 +105,6 @@ const MeshAdjacency& Scene::adjacency(int surface) const {
   return cache.adjacency;
 }
 
-SurfaceHit Scene::mesh_point(int index, const Surface& s, std::uint32_t triangle, double b1,
-                             double b2) const {
-  const auto& tri = s.mesh->triangles[triangle];
-  const Vec3d v0(s.mesh->positions[tri[0]]), v1(s.mesh->positions[tri[1]]),
-      v2(s.mesh->positions[tri[2]]);
-  SurfaceHit h;
-  h.surface = index;
-  h.triangle = triangle;
-  h.b1 = b1;
-  h.b2 = b2;
-  h.point = s.placement.apply_point(v0 * (1 - b1 - b2) + v1 * b1 + v2 * b2);
-  const Vec3d n = s.placement.apply_normal(cross(v1 - v0, v2 - v0));
-  const double len = length(n);
-  h.normal = len > 0 ? n / len : Vec3d{0, 0, 0};
-  return h;
-}
-
 Ray Scene::local_ray(const Surface& s, const RayD& ray, double t_max) {
   // The direction is moved without normalising, so t means the same in both frames.
   const RayD local{s.inverse.apply_point(ray.origin), s.inverse.apply_vector(ray.direction)};
@@ -163,7 +148,7 @@ void Scene::intersect_all(std::span<const RayD> rays, std::span<std::optional<Su
     }
     auto take = [&](std::size_t k, const std::optional<MeshHit>& m) {
       if (!m || !(m->t < best_t(k))) return;
-      SurfaceHit h = mesh_point(i, s, m->triangle, m->b1, m->b2);
+      SurfaceHit h = world_hit(*s.mesh, {m->triangle, m->b1, m->b2}, s.placement, i);
       h.t = m->t;
       out[k] = h;
     };
@@ -191,8 +176,7 @@ std::optional<SurfaceHit> Scene::reattach(const SurfaceHit& hit) const {
   if (s.kind != SurfaceKind::mesh) return std::nullopt;
   if (hit.triangle < 0 || static_cast<std::size_t>(hit.triangle) >= s.mesh->triangle_count())
     return std::nullopt;
-  SurfaceHit h =
-      mesh_point(hit.surface, s, static_cast<std::uint32_t>(hit.triangle), hit.b1, hit.b2);
+  SurfaceHit h = world_hit(*s.mesh, {hit.triangle, hit.b1, hit.b2}, s.placement, hit.surface);
   h.t = hit.t;
   return h;
 }

@@ -5,6 +5,8 @@
 
 #include "sketch/strokes/scene.h"
 
+#include "sketch/geodesics/mesh_point.h"
+
 namespace sketch {
 
 std::optional<SnappedPoint> Scene::snap(const Vec3d& point, const SnapOptions& options) const {
@@ -33,7 +35,8 @@ std::optional<SnappedPoint> Scene::snap(const Vec3d& point, const SnapOptions& o
         by_normal ? s.bvh->closest_point(s.inverse.apply_point(point), local_limit, faces_the_way)
                   : s.bvh->closest_point(s.inverse.apply_point(point), local_limit);
     if (!found) continue;
-    SnappedPoint snapped{mesh_point(i, s, found->triangle, found->b1, found->b2), 0};
+    SnappedPoint snapped{
+        world_hit(*s.mesh, {found->triangle, found->b1, found->b2}, s.placement, i), 0};
     snapped.residual = length(snapped.hit.point - point);
     if (snapped.residual > options.max_distance) continue;
     // Strictly nearer only: of equally near points the lower surface keeps its place.

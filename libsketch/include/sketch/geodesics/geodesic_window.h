@@ -19,6 +19,10 @@ namespace sketch {
 std::vector<std::uint32_t> ellipsoid_window(const TriangleMesh& mesh, const Vec3d& a,
                                             const Vec3d& b, double L);
 
+/// A bound L at least this large makes ellipsoid_window() hold every usable triangle: the
+/// largest |x - a| + |x - b| over the corners of the mesh's box (its own frame).
+double whole_mesh_bound(const TriangleMesh& mesh, const Vec3d& a, const Vec3d& b);
+
 /// Some of a mesh's triangles as a mesh of their own: the vertices they use (same origin and
 /// float positions), the triangles in the order given, corners in the same order, so a
 /// point's barycentrics are the same in both.

@@ -23,7 +23,8 @@ struct MeshPoint {
 Vec3d local_position(const TriangleMesh& mesh, const MeshPoint& p);
 
 /// The point as a SurfaceHit of scene surface `surface`: world position through `placement`
-/// (Scene::placement) and the triangle's world unit normal in winding order.
+/// (Scene::placement) and the triangle's world unit normal in winding order ((0, 0, 0) for a
+/// degenerate triangle). Scene's own hits (intersect, snap, reattach) are made by it too.
 SurfaceHit world_hit(const TriangleMesh& mesh, const MeshPoint& p, const AffineTransform& placement,
                      int surface);
 

@@ -125,8 +125,6 @@ class Scene {
   const Surface& at(int surface) const;
   /// `ray` in the mesh's own frame, bounded by t_max when finite.
   static Ray local_ray(const Surface& s, const RayD& ray, double t_max);
-  SurfaceHit mesh_point(int index, const Surface& s, std::uint32_t triangle, double b1,
-                        double b2) const;
   std::vector<Surface> surfaces_;
 };
 
