@@ -87,6 +87,7 @@ target_sources(sketch PRIVATE
   src/annotations/region_split.cpp
   src/annotations/region_export.cpp
   src/annotations/region_sides.cpp
+  src/annotations/smooth_form.cpp
   src/annotations/surface_path.cpp
   src/annotations/surface_path_walk.cpp
   src/annotations/transfer.cpp

@@ -6,6 +6,10 @@
 #include <QAction>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -147,6 +151,21 @@ class GeodesicAppTest : public QObject {
       const auto s = scene.snap(h.point);
       QVERIFY(s && s->residual < 1e-7 * diagonal);
     }
+    // Saved as a curve of type surface_path: the bound path, with its Bézier beside it.
+    QTemporaryDir dir;
+    const QString saved = dir.filePath("geodesic.sketch.json");
+    QVERIFY(w->files().save_to(saved));
+    QFile file(saved);
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    const QJsonObject curve = QJsonDocument::fromJson(file.readAll())["annotations"][0].toObject();
+    QCOMPARE(curve["origin"].toString(), QString("geodesic"));
+    QCOMPARE(curve["curve"]["type"].toString(), QString("surface_path"));
+    const QJsonArray segments = curve["curve"]["segments"].toArray();
+    QVERIFY(!segments.isEmpty());
+    const QJsonArray first = segments[0].toArray()[0].toArray();
+    QVERIFY(length(Vec3d{first[0].toDouble(), first[1].toDouble(), first[2].toDouble()} -
+                   path.points.front().point) < 1e-12 * diagonal);
+    QCOMPARE(load_document(saved.toStdString()).curves.at(0).path, path);
     // The measurements table: the line's surface length is this geodesic, above its chord.
     geodesic::SurfaceDistances along(scene);
     const auto rows = measure_document(doc, &scene, nullptr, along.function());

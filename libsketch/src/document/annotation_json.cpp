@@ -5,6 +5,7 @@
 
 #include "document_parts.h"
 #include "preserved_json.h"
+#include "sketch/annotations/smooth_form.h"
 
 namespace sketch::document_parts {
 
@@ -200,6 +201,12 @@ Json curve_value(const SurfaceCurve& curve) {
   if (curve.region) j["region"] = region_value(*curve.region);
   j["path"] = path_value(curve.path);
   j["length"] = curve.path.length();
+  // The smooth form, for readers: made from the path on every save, checked on load.
+  Json smooth = bezier_value(smooth_form(curve.path), "surface_path");
+  smooth.erase("pressure");
+  smooth.erase("spacing");
+  smooth.erase("pixel");
+  j["curve"] = std::move(smooth);
   return j;
 }
 
@@ -272,6 +279,8 @@ void read_annotation(const Json& j, const std::string& place, SurfaceCount count
       if (boolean(*v, dot(place, "closed")) != c.path.closed)
         fail(dot(place, "closed"), "differs from path.closed");
     }
+    if (const Json* v = optional_member(j, "curve"))
+      bezier_from(*v, dot(place, "curve"), "surface_path");  // derived from the path: checked
     if (const Json* v = optional_member(j, "origin"))
       c.origin = string(*v, dot(place, "origin"), kMaxText);
     if (const Json* v = optional_member(j, "color")) c.color = color_from(*v, dot(place, "color"));

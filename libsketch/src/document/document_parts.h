@@ -24,6 +24,11 @@ struct SurfaceCount {
 /// A stroke as version 1 writes it (version 2 adds the annotation keys: stroke_annotation_value).
 Json stroke_value(const DrawnStroke& stroke);
 DrawnStroke stroke_from(const Json& j, const std::string& place, SurfaceCount count);
+/// A curve's Bézier segments under `type`: "bezier" for a stroke's fitted curve, "surface_path"
+/// for the smooth form of a curve whose truth is its bound path. bezier_from fails on another
+/// type.
+Json bezier_value(const Curve3D& curve, const char* type);
+Curve3D bezier_from(const Json& j, const std::string& place, const char* type);
 
 // ---- annotations (annotation_json.cpp) -----------------------------------------------------
 

@@ -29,24 +29,6 @@ Json settings_value(const StrokeSettings& s) {
   return j;
 }
 
-Json bezier_value(const Curve3D& c) {
-  Json segments = Json::array(), pressure = Json::array();
-  for (const FittedSegment& s : c.segments) {
-    segments.push_back(Json::array({to_json(s.curve.p[0]), to_json(s.curve.p[1]),
-                                    to_json(s.curve.p[2]), to_json(s.curve.p[3])}));
-    pressure.push_back(s.pressure);
-  }
-  Json j = Json::object();
-  j["type"] = "bezier";
-  j["segments"] = std::move(segments);
-  j["pressure"] = std::move(pressure);
-  j["pieces"] = c.piece_segments;
-  j["tolerance"] = c.tolerance;
-  j["spacing"] = c.spacing;
-  j["pixel"] = c.pixel;
-  return j;
-}
-
 StrokeSettings settings_from(const Json& j, const std::string& place) {
   object(j, place);
   StrokeSettings s;
@@ -84,11 +66,31 @@ StrokeSettings settings_from(const Json& j, const std::string& place) {
   return s;
 }
 
-Curve3D bezier_from(const Json& j, const std::string& place) {
+}  // namespace
+
+Json bezier_value(const Curve3D& c, const char* type) {
+  Json segments = Json::array(), pressure = Json::array();
+  for (const FittedSegment& s : c.segments) {
+    segments.push_back(Json::array({to_json(s.curve.p[0]), to_json(s.curve.p[1]),
+                                    to_json(s.curve.p[2]), to_json(s.curve.p[3])}));
+    pressure.push_back(s.pressure);
+  }
+  Json j = Json::object();
+  j["type"] = type;
+  j["segments"] = std::move(segments);
+  j["pressure"] = std::move(pressure);
+  j["pieces"] = c.piece_segments;
+  j["tolerance"] = c.tolerance;
+  j["spacing"] = c.spacing;
+  j["pixel"] = c.pixel;
+  return j;
+}
+
+Curve3D bezier_from(const Json& j, const std::string& place, const char* type) {
   object(j, place);
-  const Json& type = member(j, "type", place);
-  if (string(type, dot(place, "type")) != "bezier")
-    fail(dot(place, "type"), "only \"bezier\" curves are known");
+  const std::string got = string(member(j, "type", place), dot(place, "type"), 64);
+  if (got != type)
+    fail(dot(place, "type"), std::string("must be \"") + type + "\", not \"" + got + "\"");
   Curve3D c;
   const std::string sp = dot(place, "segments");
   const Json& segments = array(member(j, "segments", place), sp, kMaxDocumentItems);
@@ -133,8 +135,6 @@ Curve3D bezier_from(const Json& j, const std::string& place) {
   return c;
 }
 
-}  // namespace
-
 Json stroke_value(const DrawnStroke& d) {
   Json samples = Json::array(), points = Json::array(), attachments = Json::array(),
        normals = Json::array(), pieces = Json::array();
@@ -165,7 +165,7 @@ Json stroke_value(const DrawnStroke& d) {
   j["attachments"] = std::move(attachments);
   j["normals"] = std::move(normals);
   j["pieces"] = std::move(pieces);
-  j["curve"] = bezier_value(d.curve);
+  j["curve"] = bezier_value(d.curve, "bezier");
   return j;
 }
 
@@ -252,7 +252,7 @@ DrawnStroke stroke_from(const Json& j, const std::string& place, SurfaceCount co
     next_free = piece.last + 1;
     d.projection.pieces.push_back(piece);
   }
-  d.curve = bezier_from(member(j, "curve", place), dot(place, "curve"));
+  d.curve = bezier_from(member(j, "curve", place), dot(place, "curve"), "bezier");
   if (d.curve.piece_segments.size() > d.projection.pieces.size())
     fail(dot(place, "curve.pieces"), "the curve has more pieces than the stroke");
   return d;

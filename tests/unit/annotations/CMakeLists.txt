@@ -11,6 +11,7 @@ add_executable(sketch_annotations_tests
   region_pipeline_test.cpp
   region_surfaces_test.cpp
   region_test.cpp
+  smooth_form_test.cpp
   stroke_path_test.cpp
   surface_path_dragon_test.cpp
   surface_path_sweep_test.cpp

@@ -147,6 +147,12 @@ TEST(DocumentVersion2, EveryKindLoadsBackIdentical) {
   for (std::size_t i = 0; i < 4; ++i)
     EXPECT_EQ(a["annotations"][i]["id"], i + 1);  // in id order, whatever the kind
   EXPECT_EQ(a["annotations"][0]["kind"], "curve");
+  // The curve's smooth form beside its path: a closed loop of three corners ends where it began.
+  const json& smooth = a["annotations"][0]["curve"];
+  EXPECT_EQ(smooth["type"], "surface_path");
+  ASSERT_FALSE(smooth["segments"].empty());
+  EXPECT_EQ(smooth["segments"][0][0], json::array({0, 0, 0}));
+  EXPECT_EQ(smooth["segments"].back()[3], json::array({0, 0, 0}));
   EXPECT_EQ(a["annotations"][2]["kind"], "line");
   EXPECT_TRUE(a["annotations"][1]["points"][1]["point"].is_null());
   EXPECT_EQ(a["annotations"][1]["points"][1]["skipped"], true);
@@ -249,6 +255,10 @@ TEST(DocumentVersion2, BadFilesSayWhereAndWhat) {
        "annotations[1].points[0].skipped: a skipped point has no position"},
       {[](json& j) { j["categories"][0]["locked"] = "yes"; }, "categories[0].locked"},
       {[](json& j) { j["version"] = 3; }, "newer sketch3d (document version 3"},
+      {[](json& j) { j["annotations"][0]["curve"]["type"] = "bezier"; },
+       "annotations[0].curve.type: must be \"surface_path\", not \"bezier\""},
+      {[](json& j) { j["annotations"][0]["curve"]["segments"][0].erase(3); },
+       "annotations[0].curve.segments[0]"},
   };
   for (const Case& c : cases) {
     json j = good;
