@@ -17,7 +17,9 @@
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
 
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -27,6 +29,15 @@
 #include "session.h"
 
 namespace sketch::gui {
+
+/// The scene as it was when the meshes last changed (keeping the meshes alive) and the
+/// distances solved on it. The worker solves; the GUI thread reads the answers.
+struct MeasurementsPanel::Along {
+  explicit Along(const Scene& from) : scene(from), distances(scene) {}
+  Scene scene;
+  geodesic::SurfaceDistances distances;
+  std::atomic<bool> closing = false;  ///< the panel is going: stop between pairs
+};
 namespace {
 
 bool no_dialogs() {
@@ -67,7 +78,8 @@ MeasurementsPanel::MeasurementsPanel(Session& session, QWidget* parent)
       session_(session),
       table_(new QTableWidget(0, column_count)),
       copy_(new QPushButton(tr("Copy"))),
-      export_(new QAction(tr("Export CSV…"), this)) {
+      export_(new QAction(tr("Export CSV…"), this)),
+      solver_(new QFutureWatcher<void>(this)) {
   setObjectName("measurements_panel");
   auto* body = new QWidget;
   auto* layout = new QVBoxLayout(body);
@@ -97,6 +109,14 @@ MeasurementsPanel::MeasurementsPanel(Session& session, QWidget* parent)
   timer_.setSingleShot(true);
   timer_.setInterval(200);
   connect(&timer_, &QTimer::timeout, this, &MeasurementsPanel::refresh);
+  connect(solver_, &QFutureWatcher<void>::finished, this, [this] {
+    // Show the answers (and solve what came up meanwhile); hidden, only note it.
+    if (isVisible()) {
+      refresh();
+    } else {
+      stale_ = true;
+    }
+  });
   connect(copy_, &QPushButton::clicked, this, &MeasurementsPanel::copy);
   connect(export_, &QAction::triggered, this, &MeasurementsPanel::export_csv);
   connect(&session_, &Session::strokes_changed, this, &MeasurementsPanel::schedule);
@@ -118,7 +138,10 @@ MeasurementsPanel::MeasurementsPanel(Session& session, QWidget* parent)
   refresh();
 }
 
-MeasurementsPanel::~MeasurementsPanel() = default;
+MeasurementsPanel::~MeasurementsPanel() {
+  if (along_) along_->closing = true;
+  solver_->waitForFinished();
+}
 
 void MeasurementsPanel::schedule() {
   // Hidden, the panel only notes that it is out of date: measuring costs (areas cut the mesh).
@@ -143,13 +166,22 @@ void MeasurementsPanel::refresh() {
   timer_.stop();
   stale_ = false;
   ++refreshes_;
+  std::vector<std::pair<SurfaceHit, SurfaceHit>> unknown;
   try {
-    if (!along_) along_ = std::make_unique<geodesic::SurfaceDistances>(session_.scene());
-    rows_ = measure_document(session_.document(), &session_.scene(), &regions_, along_->function());
+    if (!along_) along_ = std::make_shared<Along>(session_.scene());
+    const geodesic::SurfaceDistances& known = along_->distances;
+    const SurfaceDistance distance = [&](const SurfaceHit& a, const SurfaceHit& b) {
+      if (const auto answer = known.known(a, b)) return *answer;
+      unknown.emplace_back(a, b);
+      return std::optional<double>{std::numeric_limits<double>::quiet_NaN()};  // not known yet
+    };
+    rows_ = measure_document(session_.document(), &session_.scene(), &regions_, distance);
   } catch (const std::exception& e) {
     rows_.clear();
     emit message(tr("Cannot measure the annotations: %1").arg(e.what()));
   }
+  pending_ = !unknown.empty();
+  if (pending_) solve_in_background(std::move(unknown));
   set_headers();
   // Sorting is off while filling (rows would move under the loop), then sorts again by the
   // column the user chose.
@@ -181,6 +213,24 @@ void MeasurementsPanel::refresh() {
   table_->resizeColumnsToContents();
 }
 
+void MeasurementsPanel::solve_in_background(std::vector<std::pair<SurfaceHit, SurfaceHit>> pairs) {
+  if (solver_->isRunning()) return;  // its end refreshes, which asks for these again
+  solver_->setFuture(QtConcurrent::run([along = along_, pairs = std::move(pairs)] {
+    for (const auto& [a, b] : pairs) {
+      if (along->closing) return;
+      (void)along->distances(a, b);
+    }
+  }));
+}
+
+void MeasurementsPanel::wait() {
+  if (timer_.isActive() || stale_ || pending_) refresh();
+  while (pending_) {
+    solver_->waitForFinished();
+    refresh();  // the answers; a pair that came up meanwhile is solved next
+  }
+}
+
 QString MeasurementsPanel::csv() const {
   std::ostringstream out;
   write_measurements_csv(rows_, out);
@@ -188,13 +238,13 @@ QString MeasurementsPanel::csv() const {
 }
 
 void MeasurementsPanel::copy() {
-  if (timer_.isActive() || stale_) refresh();  // a change not shown yet: copy what it holds
+  wait();  // a change not shown yet, or lengths being solved: copy all of it
   QApplication::clipboard()->setText(csv());
   emit message(tr("Copied %n measurement(s) as CSV", nullptr, static_cast<int>(rows_.size())));
 }
 
 bool MeasurementsPanel::export_to(const QString& path) {
-  if (timer_.isActive() || stale_) refresh();
+  wait();
   QSaveFile file(path);
   const QByteArray bytes = csv().toUtf8();
   if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {

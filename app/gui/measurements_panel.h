@@ -3,22 +3,21 @@
 // areas, perimeters, angles, in the document's unit), refreshed at most every 200 ms while the
 // document changes; Copy (and Ctrl+C in the table) puts the table on the clipboard as CSV, and
 // Export CSV… writes it to a file. It starts hidden (View › Measurements); while hidden it
-// measures nothing, and catches up when shown.
+// measures nothing, and catches up when shown. Surface lengths not solved before are solved on
+// a worker thread; their cells stay empty ("being solved") until the answers come.
 #pragma once
 
 #include <QDockWidget>
+#include <QFutureWatcher>
 #include <QString>
 #include <QTimer>
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sketch/annotations/measurements.h"
-
-namespace sketch::geodesic {
-class SurfaceDistances;
-}
 
 class QAction;
 class QPushButton;
@@ -44,8 +43,13 @@ class MeasurementsPanel : public QDockWidget {
   /// How many times the table was rebuilt.
   int refresh_count() const { return refreshes_; }
 
-  /// Measures the document now and rebuilds the table.
+  /// Measures the document now and rebuilds the table. Surface lengths not known yet are left
+  /// empty and solved in the background; the table is rebuilt again when they are.
   void refresh();
+  /// Whether the rows shown lack surface lengths still being solved.
+  bool solving() const { return pending_; }
+  /// Waits until no surface length is left to solve and the table shows them all.
+  void wait();
   /// The rows as CSV (write_measurements_csv).
   QString csv() const;
   /// Copies csv() to the clipboard.
@@ -81,6 +85,8 @@ class MeasurementsPanel : public QDockWidget {
   /// A change to the document: a refresh within 200 ms (one for any number of changes).
   void schedule();
   void set_headers();
+  /// Solves the pairs' surface distances on a worker thread, then refreshes.
+  void solve_in_background(std::vector<std::pair<SurfaceHit, SurfaceHit>> pairs);
 
   Session& session_;
   QTableWidget* table_;
@@ -89,9 +95,12 @@ class MeasurementsPanel : public QDockWidget {
   QTimer timer_;
   std::vector<Measurement> rows_;
   RegionCache regions_;  ///< areas already cut: a refresh recuts only the curves that changed
-  /// Geodesics already solved (lines' and open curves' surface lengths); dropped when the
-  /// meshes change.
-  std::unique_ptr<geodesic::SurfaceDistances> along_;
+  /// Geodesics already solved (lines' and open curves' surface lengths), on a copy of the
+  /// scene; dropped when the meshes change.
+  struct Along;
+  std::shared_ptr<Along> along_;
+  QFutureWatcher<void>* solver_;
+  bool pending_ = false;  ///< the rows shown lack surface lengths not solved yet
   int refreshes_ = 0;
   bool stale_ = false;  ///< changes came while hidden
   bool first_show_ = true;

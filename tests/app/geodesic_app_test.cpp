@@ -180,15 +180,29 @@ class GeodesicAppTest : public QObject {
     // The app's Measurements panel shows the same surface length in the line's row.
     auto* panel = w->findChild<MeasurementsPanel*>();
     QVERIFY(panel);
+    // The panel solves it on a worker thread: at first the cell is empty, saying so.
     panel->refresh();
     QTableWidget* table = panel->table();
-    bool shown = false;
-    for (int r = 0; r < table->rowCount(); ++r)
-      if (table->item(r, MeasurementsPanel::kind)->text() == "line") {
-        const QVariant along = table->item(r, MeasurementsPanel::along_surface)->data(Qt::UserRole);
-        shown = std::abs(along.toDouble() - *geodesic.length) < 1e-9 * *geodesic.length;
-      }
-    QVERIFY(shown);
+    auto line_cell = [&]() -> QTableWidgetItem* {
+      for (int r = 0; r < table->rowCount(); ++r)
+        if (table->item(r, MeasurementsPanel::kind)->text() == "line")
+          return table->item(r, MeasurementsPanel::along_surface);
+      return nullptr;
+    };
+    QVERIFY(line_cell());
+    QVERIFY(line_cell()->text().isEmpty());
+    QVERIFY(table->item(line_cell()->row(), MeasurementsPanel::kind)
+                ->toolTip()
+                .contains(kSurfaceLengthPending));
+    panel->wait();
+    QVERIFY(!panel->solving());
+    QVERIFY(line_cell());
+    const double shown = line_cell()->data(Qt::UserRole).toDouble();
+    QVERIFY2(std::abs(shown - *geodesic.length) < 1e-9 * *geodesic.length,
+             qPrintable(QString("%1 vs %2").arg(shown).arg(*geodesic.length)));
+    QVERIFY(!table->item(line_cell()->row(), MeasurementsPanel::kind)
+                 ->toolTip()
+                 .contains(kSurfaceLengthPending));
     qInfo("geodesic %.6g, chord %.6g (%.1f%% longer), %zu points", *geodesic.length, *chord.length,
           100 * (*geodesic.length / *chord.length - 1), path.points.size());
 

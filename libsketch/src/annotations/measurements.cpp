@@ -32,9 +32,11 @@ void measure_along_surface(const SurfaceDistance& surface_distance, const Surfac
                            const SurfaceHit& to, Measurement& row) {
   if (!surface_distance || !on_one_mesh(from, to)) return;
   row.surface_length = surface_distance(from, to);
+  const bool pending = row.surface_length && std::isnan(*row.surface_length);
+  if (pending) row.surface_length.reset();
   if (!row.surface_length) {
     if (!row.note.empty()) row.note += "; ";
-    row.note += "no path along the surface joins the ends";
+    row.note += pending ? kSurfaceLengthPending : "no path along the surface joins the ends";
   }
 }
 

@@ -105,6 +105,14 @@ TEST(Measurements, SurfaceLengthOfLinesAndOpenCurvesOnOneMesh) {
   EXPECT_EQ(asked, (std::vector<std::pair<std::int64_t, std::int64_t>>{{3, 4}, {2, 5}, {2, 9}}));
   // Without the function nothing is asked and nothing is filled.
   EXPECT_FALSE(measure_document(d)[0].surface_length);
+  // A NaN answer is "not known yet": no length, and a note that says so, not "no path".
+  const SurfaceDistance later = [](const SurfaceHit&, const SurfaceHit&) {
+    return std::optional<double>(std::nan(""));
+  };
+  const Measurement pending =
+      row(measure_document(d, nullptr, nullptr, later), id_of(d.markups[0]));
+  EXPECT_FALSE(pending.surface_length);
+  EXPECT_EQ(pending.note, kSurfaceLengthPending);
 }
 
 TEST(Measurements, AnIncompleteLineHasNoLength) {

@@ -40,8 +40,13 @@ struct Measurement {
 /// The shortest distance along the surface between two points on the same mesh (world
 /// units), or nothing when no path joins them. libsketch has no exact one of its own: the CLI
 /// and the app pass app/geodesic's (CGAL's exact polyhedral geodesics).
+/// A NaN answer means "not known yet" (the app solves it in the background and measures again):
+/// the row's surface_length stays empty, with a note saying it is being solved.
 using SurfaceDistance =
     std::function<std::optional<double>(const SurfaceHit& from, const SurfaceHit& to)>;
+
+/// The note of a row whose surface length is not known yet.
+inline constexpr const char* kSurfaceLengthPending = "surface length being solved";
 
 /// Measures every annotation, in id order. With a scene (the document's meshes and planes,
 /// as make_scene() builds it), closed curves on meshes get their region's area, and strokes
