@@ -146,6 +146,55 @@ TEST(MovingStop, EveryPositionGivesTheWindowedPath) {
   EXPECT_EQ(end.trees_built(), 1);
 }
 
+/// The plane z = 0 over [-10, 10] x [-10, 15] in unit squares, with a slit x in [0, 1] from
+/// y = -6 to y = 12 cut out: the way round its lower end is much shorter than round its top.
+TriangleMesh slit_plane() {
+  TriangleMesh m;
+  std::vector<Vec3d> points;
+  for (int y = -10; y <= 15; ++y)
+    for (int x = -10; x <= 10; ++x)
+      points.push_back({double(x), double(y), 0});
+  set_world_positions(m, points);
+  const auto v = [](int x, int y) { return static_cast<std::uint32_t>((y + 10) * 21 + (x + 10)); };
+  for (int y = -10; y < 15; ++y)
+    for (int x = -10; x < 10; ++x) {
+      if (x == 0 && y >= -6 && y < 12) continue;  // the slit
+      m.triangles.push_back({v(x, y), v(x + 1, y), v(x + 1, y + 1)});
+      m.triangles.push_back({v(x, y), v(x + 1, y + 1), v(x, y + 1)});
+    }
+  return m;
+}
+
+TEST(MovingStop, APathTheTreeHoldsIsRejectedWhenAShorterOneMayLeaveTheWindow) {
+  // The tree from a is built for b0 far up a's side of the slit: its window (|p - a| +
+  // |p - b0| <= 18) reaches round the slit's top but not its lower end. x across the slit is
+  // inside the window, and the tree has a path to it, round the top (25.1); but
+  // d + |x - b0| = 34.6 > 18, so a shorter path may leave the window (round the lower end,
+  // 13.2): the tree must not give it.
+  const Fixture f(slit_plane());
+  const EdgeGraph graph(*f.mesh);
+  const MeshAdjacency adjacency(*f.mesh);
+  const MeshPoint a = f.at({-1, 0.2, 0}), b0 = f.at({-1, 9, 0}), x = f.at({2, 0.2, 0});
+  MovingStop drag(graph, adjacency, {a, b0}, 1);
+  drag.prepare(b0);
+  EXPECT_EQ(drag.trees_built(), 1);
+  EXPECT_FALSE(drag.path_from_trees(x));
+  EXPECT_EQ(drag.trees_built(), 1);
+  const GeodesicPath moved = drag.path_with(x);  // built again around x
+  EXPECT_EQ(drag.trees_built(), 2);
+  const MeshPoint stops[] = {a, x};
+  const double shortest = windowed_shortest_path(graph, adjacency, stops).length;
+  EXPECT_NEAR(moved.length, shortest, 1e-9 * shortest);
+  EXPECT_NEAR(shortest, 2 * std::hypot(1.0, 6.2) + 1, 1e-9);  // round the lower end
+  expect_bound(*f.mesh, moved);
+  // Near b0 the same tree serves: a move up a's side needs no new tree.
+  MovingStop near(graph, adjacency, {a, b0}, 1);
+  near.prepare(b0);
+  const auto up = near.path_from_trees(f.at({-1.5, 8, 0}));
+  ASSERT_TRUE(up);
+  EXPECT_NEAR(up->length, std::hypot(0.5, 7.8), 1e-9);
+}
+
 TEST(WindowedGeodesic, PartsApartAndBadPointsAreErrors) {
   TriangleMesh two = two_cubes_apart();
   const Fixture f(std::move(two));
