@@ -167,6 +167,43 @@ TEST(Transfer, ARigidTransformMovesThePointsExactly) {
   }
 }
 
+TEST(Transfer, AStretchedAndShearedCopyKeepsEveryBinding) {
+  // Not rigid: x stretched 3 times, z squashed to 0.3, x sheared by y. Barycentrics survive an
+  // affine map, so each point lands on its own triangle of the new mesh, where the map puts it;
+  // normals go by the inverse transpose (by the matrix itself, five of the seven would be 48°
+  // to 72° off their new triangle's, most past the 60° limit). The mesh's length scale, cbrt(det) =
+  // 0.97, scales the maximum distance.
+  OldScan old;
+  old.add_landmarks(kDirections);
+  AffineTransform t;
+  t.m = {3, 0.8, 0, 1, 0, 1, 0, -2, 0, 0, 0.3, 4};
+  auto moved = sphere(16, 32);
+  for (Vec3f& p : moved->positions)
+    p = Vec3f(t.apply_point(Vec3d(p)));
+  Scene target;
+  target.add_mesh(moved);
+  TransferOptions options;
+  options.transform = t;
+  const Document before = old.doc;
+  const TransferReport r = transfer_document(old.doc, 0, &old.scene, target, 0, options);
+  EXPECT_EQ(r.transferred, kDirections.size());
+  EXPECT_EQ(r.flagged, 0u);
+  EXPECT_LT(r.max_residual, 1e-5);
+  for (std::size_t i = 0; i < kDirections.size(); ++i) {
+    const SurfaceHit& was = *before.markups[0].points[i].position;
+    const SurfaceHit& h = *old.doc.markups[0].points[i].position;
+    expect_bound(target, h);
+    EXPECT_LT(length(h.point - t.apply_point(was.point)), 1e-5);
+    EXPECT_TRUE(path_testing::in_triangle(target, 0, was.triangle, h.point, 1e-5));
+    // The new triangle's normal, facing the way the old point did.
+    const auto& k = moved->triangles[static_cast<std::size_t>(h.triangle)];
+    const Vec3d p0(moved->positions[k[0]]), p1(moved->positions[k[1]]), p2(moved->positions[k[2]]);
+    const Vec3d facet = normalize(cross(p1 - p0, p2 - p0));
+    EXPECT_GT(std::abs(dot(h.normal, facet)), 0.9999);
+    EXPECT_GT(dot(h.normal, t.apply_normal(was.normal)), 0);
+  }
+}
+
 TEST(Transfer, ACurveIsWalkedAgainOnTheNewMesh) {
   OldScan old;
   SurfaceCurve c;
