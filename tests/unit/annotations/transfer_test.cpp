@@ -171,8 +171,7 @@ TEST(Transfer, AStretchedAndShearedCopyKeepsEveryBinding) {
   // Not rigid: x stretched 3 times, z squashed to 0.3, x sheared by y. Barycentrics survive an
   // affine map, so each point lands on its own triangle of the new mesh, where the map puts it;
   // normals go by the inverse transpose (by the matrix itself, five of the seven would be 48°
-  // to 72° off their new triangle's, most past the 60° limit). The mesh's length scale, cbrt(det) =
-  // 0.97, scales the maximum distance.
+  // to 72° off their new triangle's, most past the 60° limit).
   OldScan old;
   old.add_landmarks(kDirections);
   AffineTransform t;
