@@ -86,6 +86,7 @@ target_sources(sketch PRIVATE
   src/annotations/region_cache.cpp
   src/annotations/region_split.cpp
   src/annotations/region_export.cpp
+  src/annotations/region_set.cpp
   src/annotations/region_sides.cpp
   src/annotations/smooth_form.cpp
   src/annotations/surface_path.cpp

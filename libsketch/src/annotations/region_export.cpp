@@ -2,6 +2,7 @@
 // The cut mesh of a region in VTK XML PolyData, binary PLY and OBJ.
 #include "sketch/annotations/region_export.h"
 
+#include <algorithm>
 #include <bit>
 #include <sstream>
 #include <stdexcept>
@@ -25,11 +26,16 @@ struct Selection {
   static constexpr std::uint32_t kUnused = 0xffffffffu;
 };
 
+int region_value(const CutMesh& cut, const RegionExport& what, std::size_t face) {
+  if (!what.regions.empty()) return what.regions[face];
+  return cut.inside[face] ? what.id : 0;
+}
+
 Selection select(const CutMesh& cut, const RegionExport& what) {
   Selection s;
   s.point_index.assign(cut.points.size(), Selection::kUnused);
   for (std::size_t f = 0; f < cut.triangles.size(); ++f) {
-    if (what.inside_only && !cut.inside[f]) continue;
+    if (what.inside_only && !region_value(cut, what, f)) continue;
     s.faces.push_back(f);
     for (std::uint32_t v : cut.triangles[f])
       if (s.point_index[v] == Selection::kUnused) {
@@ -38,10 +44,6 @@ Selection select(const CutMesh& cut, const RegionExport& what) {
       }
   }
   return s;
-}
-
-int region_value(const CutMesh& cut, const RegionExport& what, std::size_t face) {
-  return cut.inside[face] ? what.id : 0;
 }
 
 template <typename T>
@@ -99,8 +101,9 @@ void write_region_vtp(const CutMesh& cut, const RegionExport& what, std::ostream
 
 void write_region_ply(const CutMesh& cut, const RegionExport& what, std::ostream& out) {
   const Selection s = select(cut, what);
-  out << "ply\nformat binary_little_endian 1.0\ncomment sketch3d region " << what.id << "\n"
-      << "element vertex " << s.points.size() << "\n"
+  out << "ply\nformat binary_little_endian 1.0\ncomment sketch3d "
+      << (what.regions.empty() ? "region " + std::to_string(what.id) : std::string("regions"))
+      << "\nelement vertex " << s.points.size() << "\n"
       << "property double x\nproperty double y\nproperty double z\n"
       << "element face " << s.faces.size() << "\n"
       << "property list uchar int vertex_indices\nproperty int region\n"
@@ -121,16 +124,29 @@ void write_region_ply(const CutMesh& cut, const RegionExport& what, std::ostream
 
 void write_region_obj(const CutMesh& cut, const RegionExport& what, std::ostream& out) {
   const Selection s = select(cut, what);
-  out << "# sketch3d region " << what.id << "\n";
+  // The regions' ids, ascending (one group each), then the outside.
+  std::vector<int> ids;
+  if (what.regions.empty()) {
+    ids.push_back(what.id);
+  } else {
+    ids.assign(what.regions.begin(), what.regions.end());
+    std::sort(ids.begin(), ids.end());
+    ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+    if (!ids.empty() && ids.front() == 0) ids.erase(ids.begin());
+  }
+  out << "# sketch3d region";
+  for (int id : ids)
+    out << " " << id;
+  out << "\n";
   for (std::size_t old : s.points) {
     const Vec3d& p = cut.points[old];
     out << "v " << number_text(p.x) << " " << number_text(p.y) << " " << number_text(p.z) << "\n";
   }
-  for (int inside : {1, 0}) {
-    if (what.inside_only && !inside) break;
-    out << "g " << (inside ? "region_" + std::to_string(what.id) : std::string("outside")) << "\n";
+  if (!what.inside_only) ids.push_back(0);
+  for (int id : ids) {
+    out << "g " << (id ? "region_" + std::to_string(id) : std::string("outside")) << "\n";
     for (std::size_t f : s.faces) {
-      if (static_cast<int>(cut.inside[f] != 0) != inside) continue;
+      if (region_value(cut, what, f) != id) continue;
       const auto& t = cut.triangles[f];
       out << "f " << s.point_index[t[0]] + 1 << " " << s.point_index[t[1]] + 1 << " "
           << s.point_index[t[2]] + 1 << "\n";

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <sstream>
 #include <vector>
@@ -236,6 +237,84 @@ TEST(CliRegion, TheCutMeshCarriesRegionAndSourceTriangle) {
     inside_faces += v == 1;
   EXPECT_EQ(alone.triangle_count(), inside_faces);
   EXPECT_NEAR(mesh_area(alone), area, 1e-6 * area);  // PLY positions are read as floats
+}
+
+/// The loop stroke shrunk to 40% about its centre (200, 150): a loop well inside the first.
+std::filesystem::path inner_loop_stroke(const ScratchDir& dir) {
+  std::istringstream in(read_text(kData + "/loop_stroke.csv"));
+  std::ofstream out(dir.file("inner.csv"));
+  std::string line;
+  std::getline(in, line);
+  out << line << "\n";
+  while (std::getline(in, line)) {
+    double x, y, pressure, time;
+    char comma;
+    std::istringstream l(line);
+    l >> x >> comma >> y >> comma >> pressure >> comma >> time;
+    out << 200 + 0.4 * (x - 200) << "," << 150 + 0.4 * (y - 150) << "," << pressure << "," << time
+        << "\n";
+  }
+  return dir.file("inner.csv");
+}
+
+/// `into` with the annotations of `from` added, renumbered from next_id.
+void add_annotations(const std::filesystem::path& into, const std::filesystem::path& from) {
+  Json a = Json::parse(read_text(into)), b = Json::parse(read_text(from));
+  int next = a["next_id"];
+  for (Json item : b["annotations"]) {
+    item["id"] = next++;
+    a["annotations"].push_back(item);
+  }
+  a["next_id"] = next;
+  std::ofstream(into) << a.dump();
+}
+
+TEST(CliRegion, EveryRegionInOneCutMesh) {
+  ScratchDir dir;
+  const std::filesystem::path doc = dir.file("two.sketch.json");
+  ASSERT_EQ(project_loop(doc).status, 0);
+  const CliResult inner = run_cli("project --mesh " + shell_word(kData + "/sphere.off") +
+                                  " --camera " + shell_word(kData + "/camera.json") + " --stroke " +
+                                  shell_word(inner_loop_stroke(dir)) + " --out " +
+                                  shell_word(dir.file("in.sketch.json")));
+  ASSERT_EQ(inner.status, 0) << inner.err;
+  add_annotations(doc, dir.file("in.sketch.json"));
+  const CliResult m = run_cli("measure " + shell_word(doc));
+  ASSERT_EQ(m.status, 0) << m.err;
+  const auto rows = csv_rows(m.out);
+  ASSERT_EQ(rows.size(), 3u);
+  const double outer_area = std::stod(rows[1][7]), inner_area = std::stod(rows[2][7]);
+  ASSERT_LT(inner_area, 0.3 * outer_area);
+
+  const CliResult r =
+      run_cli("region " + shell_word(doc) + " --out " + shell_word(dir.file("all.vtp")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("region: 2 regions"), std::string::npos) << r.err;
+  const std::string vtp = read_text(dir.file("all.vtp"));
+  const auto region = vtp_array(vtp, "region"), connectivity = vtp_array(vtp, "connectivity");
+  const auto points = vtp_points(vtp);
+  std::map<int, double> area;
+  for (std::size_t f = 0; f < region.size(); ++f)
+    area[static_cast<int>(region[f])] +=
+        triangle_area(points, static_cast<std::size_t>(connectivity[3 * f]),
+                      static_cast<std::size_t>(connectivity[3 * f + 1]),
+                      static_cast<std::size_t>(connectivity[3 * f + 2]));
+  ASSERT_EQ(area.size(), 3u);  // outside, the ring of annotation 1, the inner patch 2
+  EXPECT_NEAR(area[2], inner_area, 1e-9 * inner_area);
+  EXPECT_NEAR(area[1], outer_area - inner_area, 1e-9 * outer_area);
+  const double total = mesh_area(read_off_file(kData + "/sphere.off"));
+  EXPECT_NEAR(area[0] + area[1] + area[2], total, 1e-12 * total);
+
+  // The same loop twice: their cuts meet in every triangle, so they go one at a time.
+  add_annotations(doc, doc);
+  const CliResult twice =
+      run_cli("region " + shell_word(doc) + " --out " + shell_word(dir.file("x.vtp")));
+  EXPECT_EQ(twice.status, 1);
+  EXPECT_NE(twice.err.find("both cut triangle"), std::string::npos) << twice.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.vtp")));
+  const CliResult one =
+      run_cli("region " + shell_word(doc) + " --id 2 --out " + shell_word(dir.file("x.vtp")));
+  EXPECT_EQ(one.status, 0) << one.err;
 }
 
 TEST(CliRegion, ClearErrors) {

@@ -9,6 +9,7 @@ add_executable(sketch_annotations_tests
   mesh_adjacency_test.cpp
   region_nonmanifold_test.cpp
   region_pipeline_test.cpp
+  region_set_test.cpp
   region_surfaces_test.cpp
   region_test.cpp
   smooth_form_test.cpp

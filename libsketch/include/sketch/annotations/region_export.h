@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <ostream>
+#include <span>
 #include <string>
 
 #include "sketch/annotations/region.h"
@@ -20,6 +21,9 @@ struct RegionExport {
   int id = 1;  ///< written as the `region` value of inside faces (0 outside)
   /// Only the inside faces (and the points they use): the region alone as a mesh.
   bool inside_only = false;
+  /// When not empty, the `region` value of each face of the cut (several regions at once,
+  /// RegionSetCut::region) in place of `id`; OBJ then has a group per region.
+  std::span<const std::int32_t> regions;
 };
 
 /// VTK XML PolyData (ASCII), points in Float64; cell data `region` (Int32) and
