@@ -89,7 +89,7 @@ add_library(sketch_gui STATIC
   gui/session.cpp
   gui/sketch_view.cpp
   gui/stroke_tool.cpp
-  gui/strokes_panel.cpp
+  gui/stroke_style_fields.cpp
   gui/input_settings_dialog.cpp
   gui/tablet_input.cpp
   gui/tablet_input_access.cpp

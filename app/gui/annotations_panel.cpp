@@ -20,6 +20,7 @@
 #include "annotation_commands.h"
 #include "region_files.h"
 #include "session.h"
+#include "stroke_style_fields.h"
 
 namespace sketch::gui {
 namespace {
@@ -31,17 +32,19 @@ struct Row {
   int id;
   QString kind, label;
   const AnnotationInfo* info;
+  std::optional<double> length;  ///< strokes and curves
 };
 
 /// Every annotation of the document, in id order.
 std::vector<Row> rows_of(const Document& doc) {
   std::vector<Row> rows;
   for (const DrawnStroke& s : doc.strokes)
-    rows.push_back({s.info.id, s.closed ? "closed stroke" : "stroke", {}, &s.info});
+    rows.push_back({s.info.id, s.closed ? "closed stroke" : "stroke", {}, &s.info, s.length()});
   for (const SurfaceCurve& c : doc.curves)
-    rows.push_back({c.info.id, c.path.closed ? "closed curve" : "curve", {}, &c.info});
+    rows.push_back(
+        {c.info.id, c.path.closed ? "closed curve" : "curve", {}, &c.info, c.path.length()});
   for (const Markup& m : doc.markups)
-    rows.push_back({m.info.id, markup_kind_name(m.kind), {}, &m.info});
+    rows.push_back({m.info.id, markup_kind_name(m.kind), {}, &m.info, std::nullopt});
   std::sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.id < b.id; });
   for (Row& r : rows)
     r.label = QString::fromStdString(r.info->label);
@@ -76,7 +79,8 @@ AnnotationsPanel::AnnotationsPanel(Session& session, QWidget* parent)
       add_(new QPushButton(tr("Add category…"))),
       rename_(new QPushButton(tr("Rename…"))),
       colour_(new QPushButton(tr("Colour…"))),
-      export_region_(new QPushButton(tr("Export region…"))) {
+      export_region_(new QPushButton(tr("Export region…"))),
+      style_(new StrokeStyleFields(session)) {
   setObjectName("annotations_panel");
   auto* body = new QWidget;
   auto* layout = new QVBoxLayout(body);
@@ -102,6 +106,7 @@ AnnotationsPanel::AnnotationsPanel(Session& session, QWidget* parent)
   tags_->setPlaceholderText(tr("comma, separated"));
   form->addRow(tr("Tags"), tags_);
   layout->addLayout(form);
+  layout->addWidget(style_);
   export_region_->setToolTip(
       tr("Write the patch the selected closed curve bounds as a mesh (PLY, VTP or OBJ)"));
   layout->addWidget(export_region_);
@@ -110,7 +115,9 @@ AnnotationsPanel::AnnotationsPanel(Session& session, QWidget* parent)
   connect(filter_, &QLineEdit::textChanged, this, &AnnotationsPanel::refresh);
   connect(tree_, &QTreeWidget::itemChanged, this, &AnnotationsPanel::on_item_changed);
   connect(tree_, &QTreeWidget::currentItemChanged, this, [this] {
-    if (!refreshing_) show_selection();
+    if (refreshing_) return;
+    show_selection();
+    emit selection_changed();
   });
   for (QLineEdit* e : {label_, description_, tags_})
     connect(e, &QLineEdit::editingFinished, this, &AnnotationsPanel::apply_fields);
@@ -181,6 +188,7 @@ void AnnotationsPanel::refresh() {
   const Document& doc = session_.document();
   tree_->clear();
   const QString filter = filter_->text().trimmed();
+  const QString unit = QString::fromStdString(doc.unit);
   std::map<std::string, QTreeWidgetItem*> groups;
   auto group = [&](const std::string& name) {
     auto it = groups.find(name);
@@ -205,7 +213,10 @@ void AnnotationsPanel::refresh() {
     group(c.name);
   for (const Row& r : rows_of(doc)) {
     const QString what = tr("%1 #%2").arg(r.kind).arg(r.id);
-    const QString text = r.label.isEmpty() ? what : tr("%1 · %2").arg(r.label, what);
+    QString text = r.label.isEmpty() ? what : tr("%1 · %2").arg(r.label, what);
+    if (r.length)
+      text +=
+          tr(" — %1%2").arg(*r.length, 0, 'g', 4).arg(doc.unit.empty() ? QString() : " " + unit);
     const QString tags = tags_text(r.info->tags);
     if (!filter.isEmpty() && !text.contains(filter, Qt::CaseInsensitive) &&
         !tags.contains(filter, Qt::CaseInsensitive))
@@ -241,6 +252,22 @@ void AnnotationsPanel::select_id(int id) {
     }
 }
 
+std::optional<std::size_t> AnnotationsPanel::selected_stroke() const {
+  const int id = selected_id();
+  const auto& strokes = session_.document().strokes;
+  for (std::size_t i = 0; id > 0 && i < strokes.size(); ++i)
+    if (strokes[i].info.id == id) return i;
+  return std::nullopt;
+}
+
+void AnnotationsPanel::select_stroke(std::optional<std::size_t> index) {
+  const auto& strokes = session_.document().strokes;
+  if (index && *index < strokes.size())
+    select_id(strokes[*index].info.id);
+  else
+    tree_->setCurrentItem(nullptr);
+}
+
 std::string AnnotationsPanel::selected_category() const {
   const QTreeWidgetItem* item = tree_->currentItem();
   if (!item) return {};
@@ -263,6 +290,7 @@ void AnnotationsPanel::show_selection() {
   const bool category = session_.document().category(selected_category()) != nullptr;
   rename_->setEnabled(category);
   colour_->setEnabled(category);
+  style_->show_stroke(selected_stroke(), info && locked_id(info->id));
   refreshing_ = was;
 }
 

@@ -2,11 +2,14 @@
 // The annotations panel: every annotation (strokes, curves, landmarks, lines, angles) in a tree
 // by category, with a filter; each category shown or hidden and locked or not by the boxes on
 // its row; categories added, renamed, recoloured and described; the selected annotation's
-// label, category, description and tags edited. Every change is undoable.
+// label, category, description and tags edited, and a stroke's width and colour. The selected
+// row is the app's selection. Every change is undoable.
 #pragma once
 
 #include <QDockWidget>
 
+#include <cstddef>
+#include <optional>
 #include <string>
 
 #include "sketch/annotations/annotation.h"
@@ -20,6 +23,7 @@ class QTreeWidgetItem;
 namespace sketch::gui {
 
 class Session;
+class StrokeStyleFields;
 
 class AnnotationsPanel : public QDockWidget {
   Q_OBJECT
@@ -36,6 +40,11 @@ class AnnotationsPanel : public QDockWidget {
   /// The selected annotation's id, or 0 (a category row, or nothing, is selected).
   int selected_id() const;
   void select_id(int id);
+  /// The selected annotation as an index into the document's strokes, when it is a stroke.
+  std::optional<std::size_t> selected_stroke() const;
+  /// Selects stroke `index` (nothing: no selection at all).
+  void select_stroke(std::optional<std::size_t> index);
+  StrokeStyleFields* stroke_style() const { return style_; }
   /// The category whose row (or one of whose annotations) is selected; "" for none.
   std::string selected_category() const;
 
@@ -54,6 +63,8 @@ class AnnotationsPanel : public QDockWidget {
 
  signals:
   void message(const QString& text);
+  /// The user, or select_id / select_stroke, chose another row.
+  void selection_changed();
 
  private:
   void on_item_changed(QTreeWidgetItem* item, int column);
@@ -70,6 +81,7 @@ class AnnotationsPanel : public QDockWidget {
   QLineEdit *label_, *description_, *tags_;
   QComboBox* category_;
   QPushButton *add_, *rename_, *colour_, *export_region_;
+  StrokeStyleFields* style_;
   bool refreshing_ = false;
   bool in_item_change_ = false;  ///< inside on_item_changed, called from the item's setData
   bool refresh_queued_ = false;

@@ -41,7 +41,6 @@
 #include "sketch/annotations/markup_pointer.h"
 #include "sketch/strokes/curve.h"
 #include "stroke_tool.h"
-#include "strokes_panel.h"
 #include "tablet_input.h"
 #include "tablet_input_menu.h"
 
@@ -59,10 +58,9 @@ MainWindow::MainWindow()
   jobs_ = new ScanJobs(statusBar());
   files_ = new DocumentFiles(*session_, *jobs_, this);
   stroke_tool_ = std::make_unique<StrokeTool>(*session_, *actors_, *view_);
-  strokes_panel_ = new StrokesPanel(*session_, this);
   plane_panel_ = new PlanePanel(
-      *session_, [this] { return view_->camera(); }, [this] { return strokes_panel_->selected(); },
-      this);
+      *session_, [this] { return view_->camera(); },
+      [this] { return annotations_panel_->selected_stroke(); }, this);
   landmark_tool_ = new LandmarkTool(*session_, *view_, this);
   geodesic_tool_ = new GeodesicTool(*session_, *view_, this);
   distance_view_ = new DistanceView(*session_, *view_, this);
@@ -74,19 +72,16 @@ MainWindow::MainWindow()
   closed_curves_ = new ClosedCurves(*session_, this);
   connect(closed_curves_, &ClosedCurves::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
-  addDockWidget(Qt::RightDockWidgetArea, strokes_panel_);
+  addDockWidget(Qt::RightDockWidgetArea, annotations_panel_);
   addDockWidget(Qt::RightDockWidgetArea, plane_panel_);
   tabifyDockWidget(plane_panel_, landmarks_panel_);
   plane_panel_->raise();
-  tabifyDockWidget(strokes_panel_, annotations_panel_);
-  annotations_panel_->raise();
   landmarks_panel_->setMaximumWidth(340);
   annotations_panel_->setMaximumWidth(340);
   auto* measurements = new MeasurementsPanel(*session_, this);
   addDockWidget(Qt::BottomDockWidgetArea, measurements);
   measurements->hide();  // View › Measurements; the view keeps its size until then
   // The view is what matters: panels stay narrow.
-  strokes_panel_->setMaximumWidth(340);
   plane_panel_->setMaximumWidth(340);
   gizmo_ = std::make_unique<PlaneGizmo>(
       view_->interactor(), [this](const DrawingPlane& plane, bool finished) {
@@ -132,12 +127,6 @@ MainWindow::MainWindow()
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(annotations_panel_, &AnnotationsPanel::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
-  connect(annotations_panel_->tree(), &QTreeWidget::currentItemChanged, this, [this] {
-    const int id = annotations_panel_->selected_id();
-    const auto& strokes = session_->document().strokes;
-    for (std::size_t i = 0; i < strokes.size(); ++i)
-      if (id > 0 && strokes[i].info.id == id) strokes_panel_->select(i);
-  });
   connect(landmark_tool_, &LandmarkTool::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(landmark_tool_, &LandmarkTool::template_changed, this,
@@ -150,14 +139,15 @@ MainWindow::MainWindow()
                                .arg(stroke_tool_->last_stroke_ms(), 0, 'f', 2)
                                .arg(l.p50_ms, 0, 'f', 2)
                                .arg(l.p95_ms, 0, 'f', 2));
-    strokes_panel_->select(i);
+    annotations_panel_->select_stroke(i);
   });
   connect(stroke_tool_.get(), &StrokeTool::stroke_missed, this,
           [this] { statusBar()->showMessage(tr("The stroke missed every surface"), 4000); });
   connect(session_.get(), &Session::meshes_changed, this, &MainWindow::on_meshes_changed);
   connect(session_.get(), &Session::planes_changed, this, &MainWindow::on_planes_changed);
   connect(session_.get(), &Session::strokes_changed, this, &MainWindow::on_strokes_changed);
-  connect(strokes_panel_, &StrokesPanel::selection_changed, this, &MainWindow::on_strokes_changed);
+  connect(annotations_panel_, &AnnotationsPanel::selection_changed, this,
+          &MainWindow::on_strokes_changed);
   connect(session_->undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::update_title);
   connect(files_, &DocumentFiles::opened, this, [this] {
     view_->camera_controller().reset(session_->bounds());
@@ -228,7 +218,7 @@ void MainWindow::build_menus() {
   edit->addAction(
       tr("&Delete stroke"), this,
       [this] {
-        if (const auto sel = strokes_panel_->selected())
+        if (const auto sel = annotations_panel_->selected_stroke())
           session_->undo_stack()->push(new DeleteStrokeCommand(*session_, *sel));
       },
       QKeySequence::Delete);
@@ -319,7 +309,6 @@ void MainWindow::build_menus() {
   ribbon->setCheckable(true);
   connect(ribbon, &QAction::toggled, this,
           [this](bool on) { set_stroke_style(on ? StrokeStyle::ribbon : StrokeStyle::tube); });
-  view->addAction(strokes_panel_->toggleViewAction());
   view->addAction(plane_panel_->toggleViewAction());
   view->addAction(landmarks_panel_->toggleViewAction());
   view->addAction(annotations_panel_->toggleViewAction());
@@ -464,7 +453,7 @@ void MainWindow::on_planes_changed() {
 
 void MainWindow::on_strokes_changed() {
   std::vector<DisplayCurve> curves;
-  const auto selected = strokes_panel_->selected();
+  const auto selected = annotations_panel_->selected_stroke();
   const auto& strokes = session_->document().strokes;
   for (std::size_t i = 0; i < strokes.size(); ++i) {
     const DrawnStroke& s = strokes[i];
@@ -519,7 +508,7 @@ void MainWindow::on_picked(double x, double y, ToolMode mode) {
     closed_curves_->pick(hit ? &*hit : nullptr);
     return;
   }
-  strokes_panel_->select(stroke);
+  annotations_panel_->select_stroke(stroke);
   plane_panel_->set_picked(session_->scene().intersect(cam.ray(x, y)));
   on_strokes_changed();
 }
@@ -546,9 +535,7 @@ bool MainWindow::erase_point(double x, double y) {
 }
 
 int MainWindow::selected_annotation() const {
-  if (const int id = annotations_panel_->selected_id()) return id;
-  const auto sel = strokes_panel_->selected();
-  return sel ? session_->document().strokes[*sel].info.id : 0;
+  return annotations_panel_->selected_id();
 }
 
 bool MainWindow::close_selected() {

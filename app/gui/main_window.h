@@ -20,7 +20,6 @@ class Session;
 class ScanJobs;
 class DocumentFiles;
 class StrokeTool;
-class StrokesPanel;
 class PlanePanel;
 class PlaneGizmo;
 class TabletInput;
@@ -42,7 +41,6 @@ class MainWindow : public QMainWindow {
   DocumentFiles& files() { return *files_; }
   ScanJobs& jobs() { return *jobs_; }
   StrokeTool& stroke_tool() { return *stroke_tool_; }
-  StrokesPanel& strokes_panel() { return *strokes_panel_; }
   PlanePanel& plane_panel() { return *plane_panel_; }
   LandmarkTool& landmark_tool() { return *landmark_tool_; }
   GeodesicTool& geodesic_tool() { return *geodesic_tool_; }
@@ -92,7 +90,6 @@ class MainWindow : public QMainWindow {
   ScanJobs* jobs_;
   DocumentFiles* files_;
   std::unique_ptr<StrokeTool> stroke_tool_;
-  StrokesPanel* strokes_panel_;
   PlanePanel* plane_panel_;
   LandmarkTool* landmark_tool_;
   GeodesicTool* geodesic_tool_;

@@ -24,7 +24,8 @@ class Session;
 class PlanePanel : public QDockWidget {
   Q_OBJECT
  public:
-  /// `view_camera` gives the current view; `selected_stroke` the strokes panel's selection.
+  /// `view_camera` gives the current view; `selected_stroke` the stroke selected in the Annotations
+  /// panel.
   PlanePanel(Session& session, std::function<Camera()> view_camera,
              std::function<std::optional<std::size_t>()> selected_stroke, QWidget* parent);
 

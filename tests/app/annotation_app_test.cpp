@@ -3,6 +3,7 @@
 // meet closes and bounds a region; undo and redo give back identical documents.
 #include <QAction>
 #include <QApplication>
+#include <QDoubleSpinBox>
 #include <QMouseEvent>
 #include <QPointF>
 #include <QSignalSpy>
@@ -25,6 +26,7 @@
 #include "sketch/annotations/measurements.h"
 #include "sketch/document/document.h"
 #include "sketch/mesh/ply_file.h"
+#include "stroke_style_fields.h"
 
 using namespace sketch;
 using namespace sketch::gui;
@@ -215,6 +217,42 @@ class AnnotationAppTest : public QObject {
     QVERIFY(!strokes[0].closed);
     QCOMPARE(QString::fromStdString(measure_document(w->session().document())[0].kind),
              QString("curve"));
+  }
+
+  // The Annotations panel is where a stroke is selected and styled (there is no Strokes panel):
+  // a stroke just drawn is selected there; its width typed in is one undo step; a click on
+  // empty space clears the selection and a click on the stroke selects its row again.
+  void theAnnotationsPanelSelectsAndStylesStrokes() {
+    auto w = open_sphere();
+    drag_loop(&w->view(), 0.08);
+    Session& session = w->session();
+    QCOMPARE(session.document().strokes.size(), std::size_t{1});
+    AnnotationsPanel& panel = w->annotations_panel();
+    QCOMPARE(panel.selected_stroke(), std::optional<std::size_t>(0));
+    QCOMPARE(panel.selected_id(), session.document().strokes[0].info.id);
+    QDoubleSpinBox* width = panel.stroke_style()->width();
+    QVERIFY(width->isEnabled());
+    QVERIFY(std::abs(width->value() - session.document().strokes[0].width) < 1e-6);  // 6 decimals
+    const std::string before = json_of(session);
+    width->setFocus();
+    width->selectAll();
+    QTest::keyClicks(width, "0.0125");
+    QTest::keyClick(width, Qt::Key_Return);
+    QCOMPARE(session.document().strokes[0].width, 0.0125);
+    session.undo_stack()->undo();
+    QCOMPARE(QString::fromStdString(json_of(session)), QString::fromStdString(before));
+    QVERIFY(std::abs(width->value() - session.document().strokes[0].width) < 1e-6);  // follows undo
+    // Picking in the view: nothing under the pointer in a corner, the stroke on its ring.
+    QWidget* v = &w->view();
+    v->setFocus();
+    QTest::keyClick(w.get(), Qt::Key_S);  // the Select tool
+    QTest::mouseClick(v, Qt::LeftButton, {}, QPoint(5, 5));
+    QCOMPARE(panel.selected_stroke(), std::nullopt);
+    QVERIFY(!width->isEnabled());
+    const QPoint on_ring(static_cast<int>(0.62 * v->width()), v->height() / 2);
+    QTest::mouseClick(v, Qt::LeftButton, {}, on_ring);
+    QCOMPARE(panel.selected_stroke(), std::optional<std::size_t>(0));
+    QVERIFY(width->isEnabled());
   }
 };
 

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "annotations_panel.h"
 #include "app_test_input.h"
 #include "app_test_support.h"
 #include "document_files.h"
@@ -27,7 +28,6 @@
 #include "sketch/document/document.h"
 #include "sketch/mesh/off_file.h"
 #include "sketch/strokes/curve.h"
-#include "strokes_panel.h"
 
 using namespace sketch;
 using namespace sketch::gui;
@@ -310,7 +310,7 @@ class AppTest : public QObject {
     }
     QVERIFY2(on_plane > 10, qPrintable(QString("%1 samples continue on the plane").arg(on_plane)));
 
-    w.strokes_panel().select(std::nullopt);
+    w.annotations_panel().select_stroke(std::nullopt);
     QTest::qWait(50);
     w.view().render();
     const QImage view = w.view().grabFramebuffer().convertToFormat(QImage::Format_RGB32);
@@ -424,7 +424,7 @@ class AppTest : public QObject {
       QSignalSpy opened(&w.files(), &DocumentFiles::opened);
       w.files().new_document({mesh}, {}, false);
       if (!opened.wait(60000)) qFatal("the mesh did not load");
-      w.strokes_panel().hide();
+      w.annotations_panel().hide();
       w.view().setFixedSize(480, 360);
       QTest::qWait(100);
       Camera c = front_camera();
@@ -441,7 +441,7 @@ class AppTest : public QObject {
         samples.push_back(s);
       }
       replay_stroke(w, samples);
-      w.strokes_panel().select(std::nullopt);
+      w.annotations_panel().select_stroke(std::nullopt);
       w.view().render();
       image = w.view().grabFramebuffer();
       return w.session().document().strokes.at(0);
@@ -504,7 +504,7 @@ class AppTest : public QObject {
 
   void renderingMatchesTheBaseline() {
     auto w = open_sphere();
-    w->strokes_panel().hide();
+    w->annotations_panel().hide();
     w->view().setFixedSize(480, 360);
     QTest::qWait(100);
     w->view().camera_controller().apply(front_camera());
@@ -520,7 +520,7 @@ class AppTest : public QObject {
     replay_stroke(*w, samples);
     QCOMPARE(w->session().document().strokes.size(), std::size_t{1});
     // A stroke just drawn is selected: deselect it, so that the picture shows its own colour.
-    w->strokes_panel().select(std::nullopt);
+    w->annotations_panel().select_stroke(std::nullopt);
     w->view().render();
     const QImage actual = w->view().grabFramebuffer();
     // The control: the same view with the stroke undone.

@@ -34,7 +34,6 @@
 #include "session.h"
 #include "sketch/annotations/measurements.h"
 #include "sketch/document/document.h"
-#include "strokes_panel.h"
 
 using namespace sketch;
 using namespace sketch::gui;
@@ -472,7 +471,11 @@ class LandmarkAppTest : public QObject {
     um->trigger();
     states.push_back(json_of(session));
     QCOMPARE(QString::fromStdString(session.document().unit), QString("um"));
-    QVERIFY(w->strokes_panel().findChild<QListWidget*>()->item(0)->text().endsWith(" um"));
+    // The stroke's length, in the Annotations panel, is in the new unit.
+    QString stroke_row;
+    for (QTreeWidgetItemIterator it(w->annotations_panel().tree()); *it; ++it)
+      if ((*it)->text(0).contains("stroke #")) stroke_row = (*it)->text(0);
+    QVERIFY2(stroke_row.endsWith(" um"), qPrintable(stroke_row));
     check_undo_redo(session, states);
   }
 };

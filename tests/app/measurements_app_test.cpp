@@ -29,6 +29,7 @@
 #include <optional>
 #include <sstream>
 
+#include "annotations_panel.h"
 #include "app_test_input.h"
 #include "app_test_support.h"
 #include "document_files.h"
@@ -42,7 +43,6 @@
 #include "session.h"
 #include "sketch/annotations/measurements.h"
 #include "sketch/document/document.h"
-#include "strokes_panel.h"
 
 using namespace sketch;
 using namespace sketch::gui;
@@ -323,7 +323,7 @@ class MeasurementsAppTest : public QObject {
     QCOMPARE(regions->cuts(), std::size_t{3});  // the same stroke again: kept, not cut again
     QTRY_COMPARE_WITH_TIMEOUT(panel->table()->rowCount(), 3, 2000);
     // Selecting a stroke redraws the strokes, not the regions.
-    w->strokes_panel().select(0);
+    w->annotations_panel().select_stroke(0);
     QCOMPARE(regions->cuts(), std::size_t{3});
   }
 
@@ -446,7 +446,7 @@ class MeasurementsAppTest : public QObject {
     auto* panel = w->findChild<MeasurementsPanel*>();
     QTRY_COMPARE_WITH_TIMEOUT(panel->table()->rowCount(), 5, 5000);
     QVERIFY(panel->isVisible());
-    w->strokes_panel().select(std::nullopt);
+    w->annotations_panel().select_stroke(std::nullopt);
     QTest::qWait(100);
     w->view().render();
 
