@@ -223,6 +223,7 @@ void AnnotationsPanel::refresh() {
       continue;
     auto* item = new QTreeWidgetItem(group(r.info->category));
     item->setText(name_column, text);
+    item->setToolTip(name_column, text);  // the whole of it, when the panel is narrow
     item->setData(name_column, kIdRole, r.id);
     if (!doc.shown(*r.info)) item->setForeground(name_column, Qt::gray);
   }

@@ -446,6 +446,12 @@ class MeasurementsAppTest : public QObject {
     auto* panel = w->findChild<MeasurementsPanel*>();
     QTRY_COMPARE_WITH_TIMEOUT(panel->table()->rowCount(), 5, 5000);
     QVERIFY(panel->isVisible());
+    panel->wait();  // the line's surface length, solved in the background
+    const int line_row = panel->table()->findItems("eye to tail", Qt::MatchExactly).value(0)->row();
+    QVERIFY(panel->table()
+                ->item(line_row, MeasurementsPanel::along_surface)
+                ->data(Qt::UserRole)
+                .isValid());
     w->annotations_panel().select_stroke(std::nullopt);
     QTest::qWait(100);
     w->view().render();
