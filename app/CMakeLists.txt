@@ -28,6 +28,7 @@ add_executable(sketch3d-cli
   cli/main.cpp
   cli/arguments.cpp
   cli/distance_command.cpp
+  cli/edit_command.cpp
   cli/export_command.cpp
   cli/fit_command.cpp
   cli/geodesic_command.cpp

@@ -93,6 +93,10 @@ target_sources(sketch PRIVATE
   src/annotations/surface_path_walk.cpp
   src/annotations/transfer.cpp
 )
+# editing: changing a drawn curve after drawing it (its knots), its surface paths made again.
+target_sources(sketch PRIVATE
+  src/editing/knot_editing.cpp
+)
 # document: the .sketch.json document, its atomic saves, and the exports.
 target_sources(sketch PRIVATE
   src/document/annotation_json.cpp

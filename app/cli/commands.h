@@ -15,6 +15,7 @@ int run_hid(const std::vector<std::string>& args);  // hid list|replay|record (d
 int run_project(const std::vector<std::string>& args);
 int run_fit(const std::vector<std::string>& args);
 int run_export(const std::vector<std::string>& args);
+int run_edit(const std::vector<std::string>& args);  // a drawn curve's knot moved (docs/editing.md)
 // Annotations (docs/annotations.md).
 int run_measure(const std::vector<std::string>& args);
 int run_region(const std::vector<std::string>& args);

@@ -44,6 +44,8 @@ constexpr const char* kUsage =
     "  measure DOC [--mesh M]... [--no-meshes] [--csv OUT]\n"
     "      one row per annotation: id,kind,label,category,length,surface_length,chord,area,\n"
     "      perimeter,angle,points (areas of closed curves need the meshes)\n"
+    "  edit DOC [--mesh M]... --curve ID --move-point K --to \"x y z\" --out DOC2\n"
+    "      moves knot K (0-based) of a drawn curve to the surface point nearest x y z\n"
     "  region DOC [--mesh M]... [--id N] [--inside-only] --out F.vtp|F.ply|F.obj\n"
     "      the mesh cut along every closed curve (or the one --id names), with face arrays\n"
     "      region (the annotation id, 0 outside) and source_triangle\n"
@@ -89,6 +91,7 @@ int main(int argc, char** argv) {
     if (command == "project") return sketch::cli::run_project(args);
     if (command == "fit") return sketch::cli::run_fit(args);
     if (command == "export") return sketch::cli::run_export(args);
+    if (command == "edit") return sketch::cli::run_edit(args);
     if (command == "measure") return sketch::cli::run_measure(args);
     if (command == "region") return sketch::cli::run_region(args);
     if (command == "import") return sketch::cli::run_import(args);

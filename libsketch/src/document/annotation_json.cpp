@@ -183,6 +183,7 @@ Json stroke_annotation_value(const DrawnStroke& stroke) {
   Json j = stroke_value(stroke);
   write_info(j, stroke.info, "stroke");
   j["closed"] = stroke.closed;
+  if (stroke.edited) j["edited"] = true;
   if (stroke.region) j["region"] = region_value(*stroke.region);
   Json paths = Json::array();
   for (const SurfacePath& p : stroke.paths)
@@ -255,6 +256,7 @@ void read_annotation(const Json& j, const std::string& place, SurfaceCount count
     DrawnStroke s = stroke_from(j, place, count);
     s.info = std::move(info);
     if (const Json* c = optional_member(j, "closed")) s.closed = boolean(*c, dot(place, "closed"));
+    if (const Json* e = optional_member(j, "edited")) s.edited = boolean(*e, dot(place, "edited"));
     if (const Json* r = optional_member(j, "region"))
       s.region = region_from(*r, dot(place, "region"), count);
     check_region(s.region, s.closed, place);

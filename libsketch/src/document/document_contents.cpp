@@ -83,7 +83,7 @@ int Document::file_version() const {
   if (!curves.empty() || !markups.empty() || !categories.empty() || unit != "mm") return 2;
   int expected = 1;
   for (const DrawnStroke& s : strokes) {
-    if (!plain(s.info) || s.closed || s.region) return 2;
+    if (!plain(s.info) || s.closed || s.region || s.edited) return 2;
     // Version 1 numbers strokes by their place; any other numbering needs version 2.
     if (s.info.id != 0 && s.info.id != expected) return 2;
     ++expected;

@@ -116,6 +116,7 @@ void close_stroke(DrawnStroke& drawn, const Scene& scene) {
 }
 
 void refit(DrawnStroke& drawn) {
+  if (drawn.edited) return;  // the user's edits are the curve now: never refitted away
   drawn.curve = fit_stroke(drawn.stroke, drawn.projection);
   if (drawn.closed) close_curve(drawn.curve);
   set_width(drawn);
@@ -123,6 +124,7 @@ void refit(DrawnStroke& drawn) {
 
 void reproject(DrawnStroke& drawn, const Scene& scene) {
   drawn.projection = project_stroke(scene, drawn.stroke);
+  if (drawn.edited) return;  // its curve and paths are the edited ones, not the samples'
   trace_surface_paths(drawn, scene);
   refit(drawn);
 }

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "cli_runner.h"
+#include "sketch/document/document.h"
+#include "sketch/editing/knot_editing.h"
 #include "sketch/mesh/off_file.h"
 #include "sketch/mesh/ply_file.h"
 #include "sketch/strokes/scene.h"
@@ -315,6 +317,63 @@ TEST(CliRegion, EveryRegionInOneCutMesh) {
   const CliResult one =
       run_cli("region " + shell_word(doc) + " --id 2 --out " + shell_word(dir.file("x.vtp")));
   EXPECT_EQ(one.status, 0) << one.err;
+}
+
+TEST(CliEdit, AKnotMovesOnTheSurfaceAndTheLoopStillBoundsItsRegion) {
+  ScratchDir dir;
+  const std::filesystem::path doc = dir.file("loop.sketch.json");
+  ASSERT_EQ(project_loop(doc).status, 0);
+  const std::string original = read_text(doc);
+  const Document before = load_document(doc.string());
+  ASSERT_EQ(before.strokes.size(), 1u);
+  ASSERT_TRUE(before.strokes[0].closed);
+  const std::vector<Knot> knots_before = knots(before.strokes[0]);
+  ASSERT_GE(knots_before.size(), 4u);
+  // Knot 0 of a closed loop (the closing segment ends there too), pulled outwards a little.
+  const Vec3d aim = knots_before[0].position * 1.05 + Vec3d{0.03, 0, 0};
+  const CliResult r =
+      run_cli("edit " + shell_word(doc) + " --curve 1 --move-point 0 --to '" +
+              std::to_string(aim.x) + " " + std::to_string(aim.y) + " " + std::to_string(aim.z) +
+              "' --out " + shell_word(dir.file("edited.sketch.json")));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("moved knot 0 of annotation 1"), std::string::npos) << r.out;
+  EXPECT_EQ(read_text(doc), original);  // DOC is not written
+  const Document after = load_document(dir.file("edited.sketch.json").string());
+  const DrawnStroke& s = after.strokes.at(0);
+  EXPECT_TRUE(s.edited);
+  EXPECT_EQ(after.file_version(), 2);
+  const std::vector<Knot> knots_after = knots(s);
+  ASSERT_EQ(knots_after.size(), knots_before.size());
+  for (std::size_t i = 1; i < knots_after.size(); ++i)
+    EXPECT_EQ(knots_after[i].position, knots_before[i].position) << "knot " << i;
+  EXPECT_EQ(s.curve.segments.back().curve.p[3], knots_after[0].position);  // still closed
+  Scene scene;
+  scene.add_mesh(std::make_shared<TriangleMesh>(read_off_file(kData + "/sphere.off")));
+  const double diagonal = 2 * std::sqrt(3.0);
+  EXPECT_LT(scene.snap(knots_after[0].position)->residual, 1e-6);
+  EXPECT_LT(length(knots_after[0].position - knots_before[0].position), 0.2);
+  EXPECT_GT(length(knots_after[0].position - knots_before[0].position), 0.01);
+  ASSERT_TRUE(s.paths.at(0).closed);
+  for (const SurfaceHit& h : s.paths[0].points)
+    EXPECT_LE(scene.snap(h.point)->residual, 1e-5 * diagonal);
+  // The loop still bounds a region, measured on the edited path.
+  const CliResult m = run_cli("measure " + shell_word(dir.file("edited.sketch.json")));
+  ASSERT_EQ(m.status, 0) << m.err;
+  EXPECT_FALSE(csv_rows(m.out)[1][7].empty()) << m.out;
+  // Bad edits: a knot that does not exist, a curve that is not there, a bad number.
+  const std::string base = "edit " + shell_word(doc) + " --out " + shell_word(dir.file("x.json"));
+  const std::pair<std::string, std::string> bad[] = {
+      {" --curve 1 --move-point 999 --to '0 0 1'", "knots (0 to"},
+      {" --curve 7 --move-point 0 --to '0 0 1'", "annotation 7 is not a drawn curve"},
+      {" --curve 1 --move-point 1.5 --to '0 0 1'", "a knot number"},
+      {" --curve 1 --move-point 0 --to '0 0'", "--to"},
+  };
+  for (const auto& [options, message] : bad) {
+    const CliResult e = run_cli(base + options);
+    EXPECT_EQ(e.status, 2) << options;
+    EXPECT_NE(e.err.find(message), std::string::npos) << e.err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("x.json")));
 }
 
 TEST(CliRegion, ClearErrors) {

@@ -44,6 +44,10 @@ struct DrawnStroke {
   bool closed = false;
   /// A closed stroke on a mesh may define a region (the side of a seed, or the smaller side).
   std::optional<RegionSide> region;
+  /// Its curve was edited (knots moved: sketch/editing/knot_editing.h): the curve and the
+  /// paths made from it are the truth now, and refit() and reproject() keep them (the raw
+  /// samples stay, for the record).
+  bool edited = false;
   std::shared_ptr<const PreservedJson> preserved;
 
   /// Curve length in world units (the smooth curve; surface_length() is the polyline's).
@@ -71,12 +75,13 @@ void close_stroke(DrawnStroke& drawn, const Scene& scene);
 void trace_surface_paths(DrawnStroke& drawn, const Scene& scene);
 
 /// Fits again from the retained points (no scene needed), with the stroke's settings; a closed
-/// stroke gets its closing segment again. The paths are kept.
+/// stroke gets its closing segment again. The paths are kept. An edited stroke is left as it is.
 void refit(DrawnStroke& drawn);
 
 /// Projects the raw samples again with the stroke's camera and settings, traces the paths again,
-/// then fits. A closed stroke closes its path again (an empty closed path when that walk fails);
-/// one that is no longer one piece opens and loses its region.
+/// then fits (an edited stroke only gets its samples' points again: its curve and paths stay). A
+/// closed stroke closes its path again (an empty closed path when that walk fails); one that is no
+/// longer one piece opens and loses its region.
 void reproject(DrawnStroke& drawn, const Scene& scene);
 
 /// Moves every point attached to a mesh to where its surface, triangle and barycentrics now
