@@ -27,3 +27,10 @@ if(TARGET sketch_geodesic)
   target_compile_definitions(sketch_geodesic_bench PRIVATE
     SKETCH_SAMPLE_SCAN="${CMAKE_SOURCE_DIR}/resources/sample/dragon.ply")
 endif()
+
+# Dragging a knot of a curve drawn on a scan ($SKETCH_SCAN, else the sample dragon):
+#   SKETCH_SCAN=$(scripts/fetch-dragon.sh) build/tests/bench/sketch_editing_bench
+add_executable(sketch_editing_bench editing_bench.cpp)
+target_link_libraries(sketch_editing_bench PRIVATE sketch::sketch benchmark::benchmark)
+target_compile_definitions(sketch_editing_bench PRIVATE
+  SKETCH_SAMPLE_SCAN="${CMAKE_SOURCE_DIR}/resources/sample/dragon.ply")

@@ -84,6 +84,20 @@ double SurfacePath::length() const {
   return total;
 }
 
+std::optional<std::vector<SurfaceHit>> walk_along_normals(const Scene& scene, const SurfaceHit& a,
+                                                          const SurfaceHit& b) {
+  const Vec3d ab = b.point - a.point;
+  if (!(length(ab) > 0)) return std::vector<SurfaceHit>{a, b};  // one place, two triangles
+  const Vec3d nb = dot(a.normal, b.normal) < 0 ? -b.normal : b.normal;
+  const Vec3d n = cross(ab, a.normal + nb);
+  if (!(length(n) > 1e-12 * length(ab))) return std::nullopt;
+  try {
+    return walk_between(scene, a, b, a.point, n, scene.mesh(a.surface).triangle_count() + 2);
+  } catch (const PathError&) {
+    return std::nullopt;
+  }
+}
+
 std::vector<SurfaceHit> walk_between(const Scene& scene, const SurfaceHit& from,
                                      const SurfaceHit& to, const Vec3d& cut_point,
                                      const Vec3d& cut_normal, std::size_t max_triangles) {

@@ -450,30 +450,11 @@ Sweep Sweep::around_segment(const Vec3d& a, const Vec3d& b) {
 std::vector<OpenEdges::Side> OpenEdges::others(const TriangleMesh& mesh,
                                                const MeshAdjacency& adjacency,
                                                std::uint32_t triangle, int edge) {
-  const auto key = [&](std::size_t k, int e) {
-    const auto& t = mesh.triangles[k];
-    const std::uint64_t u = t[static_cast<std::size_t>(e)], v = t[(e + 1) % 3];
-    return std::min(u, v) << 32 | std::max(u, v);
-  };
-  if (!entries_) {
-    // Unusable triangles have no neighbours either: they are left out when looked up.
-    std::vector<Entry> found;
-    const std::size_t count = std::min(mesh.triangle_count(), adjacency.triangle_count());
-    for (std::size_t k = 0; k < count; ++k)
-      for (int e = 0; e < 3; ++e)
-        if (adjacency.neighbour(k, e) == kNone)
-          found.push_back({key(k, e), static_cast<std::uint32_t>(3 * k + e)});
-    std::sort(found.begin(), found.end());
-    entries_ = std::move(found);
-  }
-  const Entry probe{key(triangle, edge), 0};
+  std::vector<std::uint32_t> found;
+  adjacency.others_on_edge(mesh, triangle, edge, found);
   std::vector<Side> sides;
-  for (auto it = std::lower_bound(entries_->begin(), entries_->end(), probe);
-       it != entries_->end() && it->vertices == probe.vertices; ++it) {
-    const std::uint32_t k = it->side / 3;
-    if (k != triangle && triangle_usable(mesh, k))
-      sides.push_back({k, static_cast<int>(it->side % 3)});
-  }
+  for (const std::uint32_t h : found)
+    sides.push_back({h / 3, static_cast<int>(h % 3)});
   return sides;
 }
 

@@ -51,20 +51,10 @@ class OpenEdges {
     std::uint32_t triangle;
     int edge;
   };
-  /// The other triangles holding edge `edge` of `triangle` (empty on a border edge).
+  /// The other triangles holding edge `edge` of `triangle` (empty on a border edge): the
+  /// adjacency's own record of the mesh's non-manifold edges.
   std::vector<Side> others(const TriangleMesh& mesh, const MeshAdjacency& adjacency,
                            std::uint32_t triangle, int edge);
-
- private:
-  /// An edge without neighbour: its vertices (lower in the high half), and 3 triangle + edge.
-  struct Entry {
-    std::uint64_t vertices;
-    std::uint32_t side;
-    bool operator<(const Entry& o) const {
-      return vertices < o.vertices || (vertices == o.vertices && side < o.side);
-    }
-  };
-  std::optional<std::vector<Entry>> entries_;  ///< sorted
 };
 
 /// The points from `from` to `to` along the cut plane, as walk_between() describes, staying

@@ -328,19 +328,7 @@ class Transfer {
 
   /// The walk from a to b on the new mesh in the plane through both and their mean normal.
   std::optional<std::vector<SurfaceHit>> walk(const SurfaceHit& a, const SurfaceHit& b) const {
-    const Vec3d ab = b.point - a.point;
-    const Vec3d nb = dot(a.normal, b.normal) < 0 ? -b.normal : b.normal;
-    const Vec3d n = cross(ab, a.normal + nb);
-    if (!(length(n) > 1e-12 * length(ab)) || !(length(ab) > 0)) {
-      // The same place on two triangles (a vertex or an edge): nothing to walk.
-      if (!(length(ab) > 0)) return std::vector<SurfaceHit>{a, b};
-      return std::nullopt;
-    }
-    try {
-      return walk_between(target_, a, b, a.point, n, target_.mesh(to_).triangle_count() + 2);
-    } catch (const PathError&) {
-      return std::nullopt;
-    }
+    return walk_along_normals(target_, a, b);
   }
 
   int surface_;

@@ -5,7 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "sketch/geodesics/surface_projection.h"
+#include "sketch/geodesics/mesh_point.h"
+#include "sketch/geodesics/surface_join.h"
 
 namespace sketch {
 
@@ -36,6 +37,50 @@ const SurfaceHit* piece_surface(const DrawnStroke& stroke, std::size_t piece) {
       if (stroke.projection.points[i]) return &*stroke.projection.points[i];
   }
   return nullptr;
+}
+
+/// `samples` moved onto mesh `surface` one by one (snap-to-surface) and joined over it:
+/// consecutive points by the walk in the plane of their normals, which stays near them, or
+/// where that fails by the edge path between them pulled straight.
+SurfacePath onto_mesh(const Scene& scene, int surface, const SurfacePath& samples) {
+  SnapOptions only;
+  only.filter.only = {surface};
+  std::vector<SurfaceHit> snapped;
+  for (const SurfaceHit& h : samples.points) {
+    const auto s = scene.snap(h.point, only);
+    if (!s) throw EditError("a point of the edited curve has no point of its mesh near it");
+    snapped.push_back(s->hit);
+  }
+  if (samples.closed) snapped.push_back(snapped.front());
+  SurfacePath out;
+  out.points.push_back(snapped.front());
+  const TriangleMesh& mesh = scene.mesh(surface);
+  for (std::size_t i = 1; i < snapped.size(); ++i) {
+    if (snapped[i].triangle == snapped[i - 1].triangle) {
+      out.points.push_back(snapped[i]);
+      continue;
+    }
+    std::optional<std::vector<SurfaceHit>> walked =
+        walk_along_normals(scene, snapped[i - 1], snapped[i]);
+    if (!walked) {
+      try {
+        const MeshPath joined =
+            join_over_surface(scene, surface, std::span(&snapped[i - 1], 2), true);
+        walked.emplace();
+        for (const MeshPoint& p : joined.points)
+          walked->push_back(world_hit(mesh, p, scene.placement(surface), surface));
+      } catch (const PathError& e) {
+        throw EditError(std::string("the edited curve cannot be brought onto its mesh: ") +
+                        e.what());
+      }
+    }
+    out.points.insert(out.points.end(), walked->begin() + 1, walked->end());
+  }
+  if (samples.closed) {
+    out.points.pop_back();  // the first point again: closed says so
+    out.closed = true;
+  }
+  return out;
 }
 
 }  // namespace
@@ -83,12 +128,7 @@ SurfacePath path_from_curve(const DrawnStroke& stroke, const Scene& scene, std::
   const bool mesh = on->surface >= 0 && on->surface < scene.surface_count() &&
                     scene.kind(on->surface) == SurfaceKind::mesh;
   if (!mesh) return points;  // a plane's curve stays in its plane, a free one in space
-  try {
-    return project_onto_surface(scene, points, std::numeric_limits<double>::infinity(), on->surface)
-        .path;
-  } catch (const PathError& e) {
-    throw EditError(std::string("the edited curve cannot be brought onto its mesh: ") + e.what());
-  }
+  return onto_mesh(scene, on->surface, points);
 }
 
 void move_knot(DrawnStroke& stroke, const Scene& scene, std::size_t k, const SurfaceHit& to) {

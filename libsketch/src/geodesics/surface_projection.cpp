@@ -8,14 +8,13 @@
 
 namespace sketch {
 
-ProjectedPath project_onto_surface(const Scene& scene, const SurfacePath& path, double max_distance,
-                                   int onto) {
+ProjectedPath project_onto_surface(const Scene& scene, const SurfacePath& path,
+                                   double max_distance) {
   if (path.points.empty()) throw PathError("the curve has no points");
   ProjectedPath out;
   std::vector<SurfaceHit> snapped;
   SnapOptions options;
   options.max_distance = max_distance;
-  if (onto >= 0) options.filter.only = {onto};
   for (std::size_t i = 0; i < path.points.size(); ++i) {
     const std::optional<SnappedPoint> s = scene.snap(path.points[i].point, options);
     if (!s)

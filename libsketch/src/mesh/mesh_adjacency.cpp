@@ -91,10 +91,26 @@ MeshAdjacency::MeshAdjacency(const TriangleMesh& mesh, const CancelToken* cancel
         const auto h1 = static_cast<std::uint32_t>(*i), h2 = static_cast<std::uint32_t>(*(i + 1));
         across_[h1 / 3][h1 % 3] = h2;
         across_[h2 / 3][h2 % 3] = h1;
+      } else if (j - i > 2) {
+        for (EdgeKey* h = i; h < j; ++h)
+          nonmanifold_.emplace_back((static_cast<std::uint64_t>(v) << 32) | (*h >> 32),
+                                    static_cast<std::uint32_t>(*h));
       }
       i = j;
     }
   }
+}
+
+void MeshAdjacency::others_on_edge(const TriangleMesh& mesh, std::size_t triangle, int edge,
+                                   std::vector<std::uint32_t>& out) const {
+  if (nonmanifold_.empty() || triangle >= mesh.triangle_count()) return;
+  const auto& t = mesh.triangles[triangle];
+  const std::uint64_t a = t[static_cast<std::size_t>(edge)], b = t[(edge + 1) % 3];
+  const std::uint64_t key = std::min(a, b) << 32 | std::max(a, b);
+  for (auto it = std::lower_bound(nonmanifold_.begin(), nonmanifold_.end(),
+                                  std::pair<std::uint64_t, std::uint32_t>{key, 0});
+       it != nonmanifold_.end() && it->first == key; ++it)
+    if (it->second / 3 != triangle) out.push_back(it->second);
 }
 
 }  // namespace sketch

@@ -122,6 +122,21 @@ TEST(AdjacencyTest, NonManifoldEdgeHasNoNeighbours) {
   EXPECT_EQ(adj.neighbour(0, 1), 3u);
   EXPECT_EQ(adj.neighbour(3, 2), 0u);
   EXPECT_EQ(check_against_brute_force(m, adj), 2u);
+  // The pages know each other: from each, the other two, by the edge that is 0-1 in them.
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    std::vector<std::uint32_t> others;
+    adj.others_on_edge(m, k, 0, others);
+    std::sort(others.begin(), others.end());
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t j = 0; j < 3; ++j)
+      if (j != k) expected.push_back(3 * j);  // edge 0 of each page is 0-1
+    EXPECT_EQ(others, expected) << "page " << k;
+  }
+  // An ordinary edge and a border edge have none.
+  std::vector<std::uint32_t> none;
+  adj.others_on_edge(m, 0, 1, none);
+  adj.others_on_edge(m, 3, 0, none);
+  EXPECT_TRUE(none.empty());
 }
 
 TEST(AdjacencyTest, UnusableTrianglesHaveNoNeighbours) {

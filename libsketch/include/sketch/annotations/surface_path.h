@@ -68,6 +68,13 @@ std::vector<SurfaceHit> walk_between(const Scene& scene, const SurfaceHit& from,
                                      const SurfaceHit& to, const Vec3d& cut_point,
                                      const Vec3d& cut_normal, std::size_t max_triangles = 100000);
 
+/// The walk from a to b (on one mesh) in the plane through both that holds their mean normal:
+/// how two points of a curve moved onto the surface one by one (transfer, editing) are joined.
+/// {a, b} when they are the same point; nothing when the plane is undefined (the normals lie
+/// along a to b) or the walk fails.
+std::optional<std::vector<SurfaceHit>> walk_along_normals(const Scene& scene, const SurfaceHit& a,
+                                                          const SurfaceHit& b);
+
 /// The walk that joins two consecutive hits of a drawn stroke: along the plane through both
 /// and the camera's eye, within the wedge between the rays through them (what the pen swept
 /// between the two samples; for a parallel camera, the plane through both along the view

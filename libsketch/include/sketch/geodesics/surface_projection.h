@@ -25,10 +25,8 @@ struct ProjectedPath {
 /// them pulled straight on its own (join_over_surface), so the curve keeps its shape at its
 /// points. A closed path stays closed (its last point is joined back to its first). Throws
 /// PathError naming the first point that has no mesh within `max_distance` (world units) or
-/// is nearest to another mesh than the first point, and when no path joins two points. With
-/// `onto` (a mesh of the scene), every point goes onto that mesh instead.
+/// is nearest to another mesh than the first point, and when no path joins two points.
 ProjectedPath project_onto_surface(const Scene& scene, const SurfacePath& path,
-                                   double max_distance = std::numeric_limits<double>::infinity(),
-                                   int onto = -1);
+                                   double max_distance = std::numeric_limits<double>::infinity());
 
 }  // namespace sketch

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "sketch/bvh/huge_page_allocator.h"
@@ -43,12 +44,19 @@ class MeshAdjacency {
     return h == kNoTriangle ? -1 : static_cast<int>(h % 3);
   }
   std::size_t triangle_count() const { return across_.size(); }
+  /// At an edge shared by three or more usable triangles (non-manifold, so without a
+  /// neighbour): the other triangles' edges that are the same mesh edge, as 3 k + e, appended
+  /// to `out`. Nothing for any other edge. `mesh` is the mesh this was built from.
+  void others_on_edge(const TriangleMesh& mesh, std::size_t triangle, int edge,
+                      std::vector<std::uint32_t>& out) const;
 
  private:
   /// Per triangle and edge: the edge across, as 3 * neighbour + its edge, or kNoTriangle.
   /// Huge-page backed: on a large mesh, faulting fresh pages in costs more than the build.
   std::vector<std::array<std::uint32_t, 3>, HugePageAllocator<std::array<std::uint32_t, 3>>>
       across_;
+  /// The edges of non-manifold mesh edges, sorted: (lower vertex << 32 | higher vertex, 3 k + e).
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> nonmanifold_;
 };
 
 }  // namespace sketch
