@@ -69,6 +69,7 @@ add_library(sketch_gui STATIC
   gui/document_commands.cpp
   gui/document_files.cpp
   gui/geodesic_tool.cpp
+  gui/knot_tool.cpp
   gui/landmark_tool.cpp
   gui/landmarks_panel.cpp
   gui/live_preview.cpp

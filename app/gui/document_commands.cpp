@@ -36,11 +36,12 @@ void DeleteStrokeCommand::undo() {
 }
 
 EditStrokeCommand::EditStrokeCommand(Session& session, std::size_t index, DrawnStroke after,
-                                     const QString& what)
+                                     const QString& what, int drag)
     : session_(session),
       index_(index),
       before_(session.document().strokes[index]),
-      after_(std::move(after)) {
+      after_(std::move(after)),
+      drag_(drag) {
   setText(QObject::tr("%1 of stroke %2").arg(what).arg(index + 1));
 }
 
@@ -53,7 +54,7 @@ void EditStrokeCommand::undo() {
 
 bool EditStrokeCommand::mergeWith(const QUndoCommand* other) {
   const auto* o = static_cast<const EditStrokeCommand*>(other);
-  if (o->index_ != index_ || o->text() != text()) return false;
+  if (o->index_ != index_ || o->text() != text() || o->drag_ != drag_) return false;
   after_ = o->after_;
   return true;
 }

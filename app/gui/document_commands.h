@@ -36,7 +36,10 @@ class DeleteStrokeCommand : public QUndoCommand {
 /// Colour, width, label or a refit: the whole stroke before and after.
 class EditStrokeCommand : public QUndoCommand {
  public:
-  EditStrokeCommand(Session& session, std::size_t index, DrawnStroke after, const QString& what);
+  /// `drag`: edits of one drag merge, and only those (0: consecutive edits of the same
+  /// property merge, as a slider's).
+  EditStrokeCommand(Session& session, std::size_t index, DrawnStroke after, const QString& what,
+                    int drag = 0);
   void redo() override;
   void undo() override;
   int id() const override { return 1; }
@@ -47,6 +50,7 @@ class EditStrokeCommand : public QUndoCommand {
   Session& session_;
   std::size_t index_;
   DrawnStroke before_, after_;
+  int drag_;
 };
 
 /// Adding, removing, moving or rotating drawing planes: the plane list before and after.

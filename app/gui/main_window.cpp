@@ -28,6 +28,7 @@
 #include "document_commands.h"
 #include "document_files.h"
 #include "geodesic_tool.h"
+#include "knot_tool.h"
 #include "landmark_tool.h"
 #include "landmarks_panel.h"
 #include "markup_actors.h"
@@ -63,6 +64,8 @@ MainWindow::MainWindow()
       [this] { return annotations_panel_->selected_stroke(); }, this);
   landmark_tool_ = new LandmarkTool(*session_, *view_, this);
   geodesic_tool_ = new GeodesicTool(*session_, *view_, this);
+  knot_tool_ = new KnotTool(
+      *session_, *view_, [this] { return annotations_panel_->selected_stroke(); }, this);
   distance_view_ = new DistanceView(*session_, *view_, this);
   connect(distance_view_, &DistanceView::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 10000); });
@@ -110,19 +113,28 @@ MainWindow::MainWindow()
   connect(view_, &SketchView::point_pressed, this, [this](double x, double y) {
     if (view_->mode() == ToolMode::geodesic)
       geodesic_tool_->press(x, y);
+    else if (view_->mode() == ToolMode::edit)
+      knot_tool_->press(x, y);
     else
       landmark_tool_->press(x, y);
   });
   connect(view_, &SketchView::point_moved, this, [this](double x, double y) {
     if (view_->mode() == ToolMode::geodesic)
       geodesic_tool_->move(x, y);
+    else if (view_->mode() == ToolMode::edit)
+      knot_tool_->move(x, y);
     else
       landmark_tool_->move(x, y);
   });
   connect(view_, &SketchView::point_released, this, [this] {
     geodesic_tool_->release();
     landmark_tool_->release();
+    knot_tool_->release();
   });
+  connect(knot_tool_, &KnotTool::stroke_picked, this,
+          [this](std::optional<std::size_t> i) { annotations_panel_->select_stroke(i); });
+  connect(knot_tool_, &KnotTool::message, this,
+          [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(geodesic_tool_, &GeodesicTool::message, this,
           [this](const QString& m) { statusBar()->showMessage(m, 6000); });
   connect(annotations_panel_, &AnnotationsPanel::message, this,
@@ -146,8 +158,10 @@ MainWindow::MainWindow()
   connect(session_.get(), &Session::meshes_changed, this, &MainWindow::on_meshes_changed);
   connect(session_.get(), &Session::planes_changed, this, &MainWindow::on_planes_changed);
   connect(session_.get(), &Session::strokes_changed, this, &MainWindow::on_strokes_changed);
-  connect(annotations_panel_, &AnnotationsPanel::selection_changed, this,
-          &MainWindow::on_strokes_changed);
+  connect(annotations_panel_, &AnnotationsPanel::selection_changed, this, [this] {
+    on_strokes_changed();
+    knot_tool_->show(view_->mode() == ToolMode::edit);
+  });
   connect(session_->undo_stack(), &QUndoStack::cleanChanged, this, &MainWindow::update_title);
   connect(files_, &DocumentFiles::opened, this, [this] {
     view_->camera_controller().reset(session_->bounds());
@@ -323,8 +337,9 @@ void MainWindow::build_toolbar() {
       {tr("Draw"), ToolMode::draw},         {tr("Plane"), ToolMode::plane},
       {tr("Select"), ToolMode::select},     {tr("Erase"), ToolMode::erase},
       {tr("Landmark"), ToolMode::landmark}, {tr("Line"), ToolMode::line},
-      {tr("Angle"), ToolMode::angle},       {tr("Geodesic"), ToolMode::geodesic}};
-  const char* keys[] = {"D", "P", "S", "E", "L", "M", "A", "G"};
+      {tr("Angle"), ToolMode::angle},       {tr("Geodesic"), ToolMode::geodesic},
+      {tr("Edit"), ToolMode::edit}};
+  const char* keys[] = {"D", "P", "S", "E", "L", "M", "A", "G", "K"};
   int k = 0;
   for (const auto& [name, mode] : modes) {
     QAction* a = bar->addAction(name, this, [this, m = mode] { set_mode(m); });
@@ -370,6 +385,7 @@ void MainWindow::set_mode(ToolMode mode) {
     geodesic_tool_->cancel();
   }
   view_->set_mode(mode);
+  knot_tool_->show(mode == ToolMode::edit);
   if (mode == ToolMode::landmark) {
     landmarks_panel_->show();
     landmarks_panel_->raise();

@@ -25,6 +25,7 @@ class PlaneGizmo;
 class TabletInput;
 class LandmarkTool;
 class GeodesicTool;
+class KnotTool;
 class DistanceView;
 class LandmarksPanel;
 class AnnotationsPanel;
@@ -44,6 +45,7 @@ class MainWindow : public QMainWindow {
   PlanePanel& plane_panel() { return *plane_panel_; }
   LandmarkTool& landmark_tool() { return *landmark_tool_; }
   GeodesicTool& geodesic_tool() { return *geodesic_tool_; }
+  KnotTool& knot_tool() { return *knot_tool_; }
   DistanceView& distance_view() { return *distance_view_; }
   LandmarksPanel& landmarks_panel() { return *landmarks_panel_; }
   AnnotationsPanel& annotations_panel() { return *annotations_panel_; }
@@ -93,6 +95,7 @@ class MainWindow : public QMainWindow {
   PlanePanel* plane_panel_;
   LandmarkTool* landmark_tool_;
   GeodesicTool* geodesic_tool_;
+  KnotTool* knot_tool_;
   DistanceView* distance_view_;
   LandmarksPanel* landmarks_panel_;
   AnnotationsPanel* annotations_panel_;

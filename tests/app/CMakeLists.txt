@@ -69,3 +69,10 @@ sketch_app_test(sketch_geodesic_app_tests app_geodesic SOURCES geodesic_app_test
   LIBRARY sketch_gui DEFINITIONS SKETCH_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual"
   SKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SKETCH_SAMPLE_SCAN="${PROJECT_SOURCE_DIR}/resources/sample/dragon.ply")
+
+# The Edit tool: a knot of a curve on the bundled scan dragged with real events, and the README's
+# picture of an edited curve (SKETCH3D_UPDATE_SCREENSHOTS=1 writes it into docs/images).
+sketch_app_test(sketch_edit_app_tests app_edit SOURCES edit_app_test.cpp
+  LIBRARY sketch_gui DEFINITIONS SKETCH_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual"
+  SKETCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SKETCH_SAMPLE_SCAN="${PROJECT_SOURCE_DIR}/resources/sample/dragon.ply")

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <QApplication>
+#include <QDockWidget>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -10,6 +11,8 @@
 
 #include "document_files.h"
 #include "main_window.h"
+#include "session.h"
+#include "sketch_view.h"
 
 namespace sketch::testing {
 
@@ -30,6 +33,28 @@ inline std::unique_ptr<gui::MainWindow> window_on(const QString& mesh) {
   c.view_up = {0, 1, 0};
   c.view_angle = 30;
   w->view().camera_controller().apply(c);
+  w->view().render();
+  QApplication::setActiveWindow(w.get());
+  return w;
+}
+
+/// A `width` x `height` main window with a new document on `scan`, its panels hidden (a panel
+/// that grows would resize the view under the clicks), the view reset onto the scan and then
+/// zoomed by `zoom`, rendered and made the active window.
+inline std::unique_ptr<gui::MainWindow> view_only_on(const QString& scan, int width, int height,
+                                                     double zoom) {
+  auto w = std::make_unique<gui::MainWindow>();
+  w->resize(width, height);
+  w->show();
+  QSignalSpy opened(&w->files(), &gui::DocumentFiles::opened);
+  w->files().new_document({scan}, {}, false);
+  if (!opened.wait(60000)) qFatal("the scan did not load");
+  QTest::qWait(50);
+  for (QDockWidget* dock : w->findChildren<QDockWidget*>())
+    dock->hide();
+  QTest::qWait(100);  // the view takes the window's width (and the camera its viewport)
+  w->view().camera_controller().reset(w->session().bounds());
+  w->view().camera_controller().zoom(zoom);
   w->view().render();
   QApplication::setActiveWindow(w.get());
   return w;

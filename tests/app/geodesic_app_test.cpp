@@ -103,21 +103,7 @@ class GeodesicAppTest : public QObject {
   }
 
   void aGeodesicBesideItsChordOnTheScan() {
-    auto w = std::make_unique<MainWindow>();
-    w->resize(1100, 760);
-    w->show();
-    QSignalSpy opened(&w->files(), &DocumentFiles::opened);
-    w->files().new_document({QString(SKETCH_SAMPLE_SCAN)}, {}, false);
-    QVERIFY(opened.wait(60000));
-    QTest::qWait(50);
-    // The view alone: a panel that grows with a new row would resize it under the clicks.
-    for (QDockWidget* dock : w->findChildren<QDockWidget*>())
-      dock->hide();
-    QTest::qWait(100);  // the view takes the window's width (and the camera its viewport)
-    w->view().camera_controller().reset(w->session().bounds());
-    w->view().camera_controller().zoom(1.3);
-    w->view().render();
-    QApplication::setActiveWindow(w.get());
+    auto w = sketch::testing::view_only_on(SKETCH_SAMPLE_SCAN, 1100, 760, 1.3);
     QWidget* v = &w->view();
     // Two points on the dragon's flank, a fifth of the view apart.
     const auto a = on_scan(*w, 0.36, 0.52), b = on_scan(*w, 0.58, 0.46);

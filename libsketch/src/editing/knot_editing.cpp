@@ -98,6 +98,23 @@ std::vector<Knot> knots(const DrawnStroke& stroke) {
   return out;
 }
 
+std::optional<std::size_t> knot_under_pointer(const DrawnStroke& stroke, const Camera& view,
+                                              double x, double y, double radius_px) {
+  std::optional<std::size_t> best;
+  double best_d = radius_px;
+  const std::vector<Knot> all = knots(stroke);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    const Vec3d d = view.to_display(all[k].position);
+    if (!(d.z > 0)) continue;  // behind the eye
+    const double r = std::hypot(d.x - x, d.y - y);
+    if (r < best_d) {
+      best_d = r;
+      best = k;
+    }
+  }
+  return best;
+}
+
 SurfacePath path_from_curve(const DrawnStroke& stroke, const Scene& scene, std::size_t piece) {
   check_pieces(stroke);
   const Curve3D& curve = stroke.curve;

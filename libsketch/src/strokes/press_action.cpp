@@ -18,6 +18,7 @@ PressAction press_action(Tool tool, Pointer pointer, PressButton button) {
     case Tool::line:
     case Tool::angle:
     case Tool::geodesic:
+    case Tool::edit:  // a knot grabbed and dragged
       return PressAction::place_point;
     case Tool::plane:
       return pointer == Pointer::mouse ? PressAction::move_plane : PressAction::none;

@@ -8,15 +8,15 @@
 namespace sketch {
 namespace {
 
-constexpr Tool kTools[] = {Tool::draw,     Tool::plane, Tool::select, Tool::erase,
-                           Tool::landmark, Tool::line,  Tool::angle,  Tool::geodesic};
+constexpr Tool kTools[] = {Tool::draw, Tool::plane, Tool::select,   Tool::erase, Tool::landmark,
+                           Tool::line, Tool::angle, Tool::geodesic, Tool::edit};
 
 TEST(PressAction, TheMouseLeftButtonDoesWhatTheToolSays) {
   EXPECT_EQ(press_action(Tool::draw, Pointer::mouse, PressButton::left), PressAction::draw);
   EXPECT_EQ(press_action(Tool::select, Pointer::mouse, PressButton::left), PressAction::select);
   EXPECT_EQ(press_action(Tool::erase, Pointer::mouse, PressButton::left), PressAction::erase);
   EXPECT_EQ(press_action(Tool::plane, Pointer::mouse, PressButton::left), PressAction::move_plane);
-  for (const Tool t : {Tool::landmark, Tool::line, Tool::angle, Tool::geodesic})
+  for (const Tool t : {Tool::landmark, Tool::line, Tool::angle, Tool::geodesic, Tool::edit})
     EXPECT_EQ(press_action(t, Pointer::mouse, PressButton::left), PressAction::place_point);
 }
 

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -25,6 +26,11 @@ struct Knot {
 
 /// The curve's knots in curve order (what `sketch3d-cli edit --move-point K` numbers).
 std::vector<Knot> knots(const DrawnStroke& stroke);
+
+/// The knot nearest display point (x, y), as `view` shows the stroke, if less than `radius_px`
+/// away (knots behind the eye are left out).
+std::optional<std::size_t> knot_under_pointer(const DrawnStroke& stroke, const Camera& view,
+                                              double x, double y, double radius_px);
 
 /// An edit that cannot be made: the knot does not exist, the point is on another surface, or
 /// the curve cannot be brought back onto its surface. Says which, in the user's words.

@@ -8,7 +8,7 @@ namespace sketch {
 
 /// The tool chosen in the toolbar. Landmark, Line and Angle place markup points; Geodesic
 /// places the points a shortest path over the mesh runs through.
-enum class Tool { draw, plane, select, erase, landmark, line, angle, geodesic };
+enum class Tool { draw, plane, select, erase, landmark, line, angle, geodesic, edit };
 
 /// What touches the view: the mouse, the pen's tip, or the eraser end of the pen.
 enum class Pointer { mouse, pen_tip, eraser_end };
