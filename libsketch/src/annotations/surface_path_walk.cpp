@@ -453,6 +453,7 @@ std::vector<OpenEdges::Side> OpenEdges::others(const TriangleMesh& mesh,
   std::vector<std::uint32_t> found;
   adjacency.others_on_edge(mesh, triangle, edge, found);
   std::vector<Side> sides;
+  sides.reserve(found.size());
   for (const std::uint32_t h : found)
     sides.push_back({h / 3, static_cast<int>(h % 3)});
   return sides;
