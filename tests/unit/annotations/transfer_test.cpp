@@ -140,20 +140,34 @@ TEST(Transfer, ANewSurfaceFacingTheOtherWayIsRejected) {
   EXPECT_EQ(transfer_document(again.doc, 0, &again.scene, target, 0, any).flagged, 0u);
 }
 
-TEST(Transfer, ARigidTransformMovesThePointsExactly) {
+/// The old scan's landmarks transferred onto a copy of it moved by `t` (given as the
+/// registration): the copy, its scene, the document before, and the report.
+struct MovedCopy {
   OldScan old;
-  old.add_landmarks(kDirections);
+  std::shared_ptr<TriangleMesh> moved = sphere(16, 32);
+  Scene target;
+  Document before;
+  TransferReport report;
+  explicit MovedCopy(const AffineTransform& t) {
+    old.add_landmarks(kDirections);
+    for (Vec3f& p : moved->positions)
+      p = Vec3f(t.apply_point(Vec3d(p)));
+    target.add_mesh(moved);
+    TransferOptions options;
+    options.transform = t;
+    before = old.doc;
+    report = transfer_document(old.doc, 0, &old.scene, target, 0, options);
+  }
+};
+
+TEST(Transfer, ARigidTransformMovesThePointsExactly) {
   const AffineTransform t =
       AffineTransform::translation({10, -3, 2}) * AffineTransform::rotation({1, 2, 3}, 37);
-  auto moved = sphere(16, 32);
-  for (Vec3f& p : moved->positions)
-    p = Vec3f(t.apply_point(Vec3d(p)));
-  Scene target;
-  target.add_mesh(moved);
-  TransferOptions options;
-  options.transform = t;
-  const Document before = old.doc;
-  const TransferReport r = transfer_document(old.doc, 0, &old.scene, target, 0, options);
+  const MovedCopy c(t);
+  const OldScan& old = c.old;
+  const Scene& target = c.target;
+  const Document& before = c.before;
+  const TransferReport& r = c.report;
   EXPECT_EQ(r.transferred, kDirections.size());
   EXPECT_EQ(r.flagged, 0u);
   EXPECT_LT(r.max_residual, 1e-5);  // float vertices
@@ -170,21 +184,16 @@ TEST(Transfer, ARigidTransformMovesThePointsExactly) {
 TEST(Transfer, AStretchedAndShearedCopyKeepsEveryBinding) {
   // Not rigid: x stretched 3 times, z squashed to 0.3, x sheared by y. Barycentrics survive an
   // affine map, so each point lands on its own triangle of the new mesh, where the map puts it;
-  // normals go by the inverse transpose (by the matrix itself, five of the seven would be 48°
-  // to 72° off their new triangle's, most past the 60° limit).
-  OldScan old;
-  old.add_landmarks(kDirections);
+  // normals go by the inverse transpose (by the matrix itself, six of the seven would be 48°
+  // to 72° off their new triangle's, five past the 60° limit).
   AffineTransform t;
   t.m = {3, 0.8, 0, 1, 0, 1, 0, -2, 0, 0, 0.3, 4};
-  auto moved = sphere(16, 32);
-  for (Vec3f& p : moved->positions)
-    p = Vec3f(t.apply_point(Vec3d(p)));
-  Scene target;
-  target.add_mesh(moved);
-  TransferOptions options;
-  options.transform = t;
-  const Document before = old.doc;
-  const TransferReport r = transfer_document(old.doc, 0, &old.scene, target, 0, options);
+  const MovedCopy c(t);
+  const OldScan& old = c.old;
+  const Scene& target = c.target;
+  const Document& before = c.before;
+  const TransferReport& r = c.report;
+  const std::shared_ptr<TriangleMesh>& moved = c.moved;
   EXPECT_EQ(r.transferred, kDirections.size());
   EXPECT_EQ(r.flagged, 0u);
   EXPECT_LT(r.max_residual, 1e-5);

@@ -37,8 +37,8 @@ DrawnStroke wave_on(const Scene& scene) {
   return draw_stroke(scene, s);
 }
 
-/// Distance from p to the mesh, by brute force over its triangles' planes and vertices (an
-/// upper bound good enough at 1e-5: every point tested lies over some triangle).
+/// Distance from p to the mesh: the scene's exact closest point through its BVH (validated
+/// against CGAL elsewhere).
 double distance_to_mesh(const Scene& scene, const Vec3d& p) {
   const auto s = scene.snap(p);
   return s ? s->residual : INFINITY;
